@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "brittle_contact_law.h"
+#include "brittle_timestep.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -14,6 +15,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -23,7 +25,7 @@ using namespace BrittleDEM;
 
 BondBrittle::BondBrittle(LAMMPS *lmp) :
     Bond(lmp), youngs(nullptr), poisson(nullptr), thickness(nullptr), damping(nullptr),
-    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), sampling(0),
+    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), accounting(0), dissipated(0.0), sampling(0),
     sample_stride(0)
 {
   writedata = 1;
@@ -58,6 +60,10 @@ void BondBrittle::compute(int eflag, int vflag)
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
+  // damping work counts in time steps of a run, not in a setup's force call
+  const bool count_dissipation =
+      accounting && any_damping && !update->setupflag && update->whichflag == 1;
+  double power = 0.0;
   if (sampling) {
     sample_stride = std::max(atom->bond_per_atom, 1);
     if (samples.size() < (size_t) nlocal * sample_stride)
@@ -90,9 +96,9 @@ void BondBrittle::compute(int eflag, int vflag)
     double T = broken ? 0.0 : c.kt * k.dt;
     double ebond = broken ? 0.0 : contact_energy(k, c.kn, c.kt);
 
+    ContactRates r{0.0, 0.0};
     if (damping[type] > 0.0) {
-      const ContactRates r =
-          contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
+      r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
       const double mred = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       N += 2.0 * damping[type] * std::sqrt(mred * c.kn) * r.dn_dot;
       if (!broken) T += 2.0 * damping[type] * std::sqrt(mred * c.kt) * r.dt_dot;
@@ -101,6 +107,11 @@ void BondBrittle::compute(int eflag, int vflag)
       N = std::min(N, 0.0);    // a closed crack pushes, never pulls
       ebond = 0.5 * c.kn * k.dn * k.dn;
     }
+    // the non-elastic part of the forces times the rates: the dampers' power
+    // (a closed crack that the clamp lets go loses its contact energy here)
+    if (count_dissipation && damping[type] > 0.0)
+      power += 0.5 * ((i < nlocal) + (j < nlocal)) *
+          ((N - c.kn * k.dn) * r.dn_dot + (broken ? 0.0 : T - c.kt * k.dt) * r.dt_dot);
 
     const ContactLoads L = contact_loads(k, l0, N, T);
     if (i < nlocal) {
@@ -115,6 +126,11 @@ void BondBrittle::compute(int eflag, int vflag)
     }
     if (evflag)
       tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
+  }
+  if (count_dissipation) {
+    double all = 0.0;
+    MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    dissipated += all * update->dt;
   }
 }
 
@@ -229,6 +245,7 @@ void BondBrittle::collect_stale_slots()
     for (int s = 0; s < state.nslots; s++) {
       const tagint p = state.partner(i, s);
       if (p == 0) continue;
+      if (state.flags(i, s) & BrittleState::DROPPED) continue;    // removed on purpose
       bool found = false;
       for (int m = 0; m < atom->num_bond[i] && !found; m++) found = atom->bond_atom[i][m] == p;
       if (!found) state.clear_slot(i, s);
@@ -279,7 +296,7 @@ void BondBrittle::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   bond_style brittle [slots N]
+   bond_style brittle [slots N] [guard F]
 ------------------------------------------------------------------------- */
 
 void BondBrittle::settings(int narg, char **arg)
@@ -290,6 +307,13 @@ void BondBrittle::settings(int narg, char **arg)
       if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword slots needs a value");
       nslots = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (nslots < 1) error->all(FLERR, "Bond style brittle: slots must be >= 1, got {}", nslots);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "guard") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword guard needs a value");
+      guard = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(guard >= 0.0 && guard <= 1.0))
+        error->all(FLERR, "Bond style brittle: guard = {} must be in [0, 1] (a fraction of the "
+                          "critical time step; 0 turns the check off)", guard);
       iarg += 2;
     } else
       error->all(FLERR, "Bond style brittle: unknown keyword {}", arg[iarg]);
@@ -396,6 +420,7 @@ void BondBrittle::write_restart(FILE *fp)
   fwrite(&poisson[1], sizeof(double), n - 1, fp);
   fwrite(&thickness[1], sizeof(double), n - 1, fp);
   fwrite(&damping[1], sizeof(double), n - 1, fp);
+  fwrite(&dissipated, sizeof(double), 1, fp);
 }
 
 void BondBrittle::read_restart(FILE *fp)
@@ -408,7 +433,9 @@ void BondBrittle::read_restart(FILE *fp)
     utils::sfread(FLERR, &poisson[1], sizeof(double), n, fp, nullptr, error);
     utils::sfread(FLERR, &thickness[1], sizeof(double), n, fp, nullptr, error);
     utils::sfread(FLERR, &damping[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &dissipated, sizeof(double), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&dissipated, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&youngs[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&poisson[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness[1], n, MPI_DOUBLE, 0, world);
@@ -461,6 +488,117 @@ double BondBrittle::single(int type, double /*rsq*/, int i, int j, double &fforc
   if (b.open) return 0.0;
   fforce = -b.c.kn * b.k.dn / b.k.l;
   return b.broken ? 0.5 * b.c.kn * b.k.dn * b.k.dn : contact_energy(b.k, b.c.kn, b.c.kt);
+}
+
+/* ----------------------------------------------------------------------
+   both owned copies of a bond decide alike: they see the same positions
+   (ghosts are current at pre_neighbor), and a partner missing on one side
+   is beyond the ghost cutoff, so far on the other side too
+------------------------------------------------------------------------- */
+
+void BondBrittle::drop_open_cracks()
+{
+  if (!state.bind(lmp)) return;
+  double **x = atom->x;
+  int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  double dropped = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < num_bond[i]; m++) {
+      const int s = state.find(i, bond_atom[i][m]);
+      if (s < 0 || !(state.flags(i, s) & BrittleState::BROKEN)) continue;
+      const int idx = atom->map(bond_atom[i][m]);
+      bool far = idx < 0;
+      if (!far) {
+        const int j = domain->closest_image(i, idx);
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+        far = std::sqrt(dx * dx + dy * dy) > (1.0 + DROP_GAP) * state.l0(i, s);
+      }
+      if (!far) continue;
+      state.set_flags(i, s, state.flags(i, s) | BrittleState::DROPPED);
+      const int last = --num_bond[i];
+      bond_type[i][m] = bond_type[i][last];
+      bond_atom[i][m] = bond_atom[i][last];
+      m--;
+      dropped += 0.5;    // newton_bond off: each bond has two owned copies
+    }
+  double all = 0.0;
+  MPI_Allreduce(&dropped, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  atom->nbonds -= (bigint) std::lround(all);
+}
+
+/* ----------------------------------------------------------------------
+   critical time step (brittle_timestep.h): every owned disk sums its
+   bonds; broken bonds keep their normal contact stiffness, since a closed
+   crack pushes with kn
+------------------------------------------------------------------------- */
+
+double BondBrittle::bond_length0(int k, int m)
+{
+  const tagint p = atom->bond_atom[k][m];
+  const int s = state.find(k, p);
+  if (s >= 0) return state.l0(k, s);
+  const int idx = atom->map(p);    // no reference state yet: the present length
+  if (idx < 0) return 2.0 * atom->radius[k];
+  const int b = domain->closest_image(k, idx);
+  const double dx = atom->x[b][0] - atom->x[k][0], dy = atom->x[b][1] - atom->x[k][1];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
+{
+  state.bind(lmp);
+  struct {
+    double w2;
+    int rank;
+  } mine = {0.0, comm->me}, top;
+  double trans2 = 0.0, rot2 = 0.0;
+  tagint atom_top = 0;
+  for (int k = 0; k < atom->nlocal; k++) {
+    DiskFrequencies w;
+    for (int m = 0; m < atom->num_bond[k]; m++) {
+      const int type = atom->bond_type[k][m];
+      if (type <= 0) continue;
+      const double l0 = bond_length0(k, m);
+      const double h = thickness[type] > 0.0 ? thickness[type] : l0;
+      const ContactStiffness c = hex_lattice_stiffness(youngs[type], poisson[type], h);
+      const int s = state.find(k, atom->bond_atom[k][m]);
+      const bool broken = s >= 0 && (state.flags(k, s) & BrittleState::BROKEN);
+      if (broken && (state.flags(k, s) & BrittleState::NO_CONTACT)) continue;
+      w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, atom->rmass[k], atom->radius[k]);
+    }
+    if (w.max2() > mine.w2) {
+      mine.w2 = w.max2();
+      trans2 = w.trans2;
+      rot2 = w.rot2;
+      atom_top = atom->tag[k];
+    }
+  }
+  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double send[3] = {trans2, rot2, (double) atom_top}, recv[3];
+  if (comm->me == top.rank) std::memcpy(recv, send, sizeof(send));
+  MPI_Bcast(recv, 3, MPI_DOUBLE, top.rank, world);
+  return {critical_step(recv[0]), critical_step(recv[1]), (tagint) recv[2]};
+}
+
+void BondBrittle::report_timestep()
+{
+  if (guard <= 0.0) return;
+  const TimestepEstimate t = critical_timestep();
+  if (!std::isfinite(t.dt())) return;    // no stiffness at all
+  const double ratio = update->dt / t.dt();
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Bond brittle: critical time step {:.6g} (translation {:.6g}, rotation {:.6g}; "
+                   "disk {}); timestep {:.6g} is {:.3f} of it, guard {}\n",
+                   t.dt(), t.dt_trans, t.dt_rot, t.atom, update->dt, ratio, guard);
+  if (ratio > guard && comm->me == 0)
+    error->warning(FLERR,
+                   "Bond brittle: timestep {:.6g} exceeds {} of the critical time step {:.6g} "
+                   "({} mode of disk {}): the run may become unstable",
+                   update->dt, guard, t.dt(), t.dt_rot < t.dt_trans ? "rotation" : "translation",
+                   t.atom);
 }
 
 void BondBrittle::restore_state()

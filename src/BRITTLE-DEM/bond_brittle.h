@@ -79,6 +79,29 @@ class BondBrittle : public Bond {
   // add flags to owned atom k's copy of the state of its bond to partner
   bool flag_bond(int k, tagint partner, int flags);
 
+  // remove from the topology the broken bonds whose gap has opened beyond
+  // DROP_GAP of their length, or whose partner is gone: a fragment may then
+  // fly off without LAMMPS losing bond atoms. Call where ghosts are
+  // current and the bond list is about to be rebuilt (pre_neighbor).
+  static constexpr double DROP_GAP = 0.25;
+  void drop_open_cracks();
+
+  // critical time step of the bonds (brittle_timestep.h), the smallest on
+  // any rank, and the disk that sets it
+  struct TimestepEstimate {
+    double dt_trans, dt_rot;    // translational and rotational modes
+    tagint atom;                // the disk with the highest frequency
+    double dt() const { return dt_trans < dt_rot ? dt_trans : dt_rot; }
+  };
+  TimestepEstimate critical_timestep();
+  // print the estimate, and warn when the time step exceeds the safety
+  // fraction of it (bond_style keyword guard); called at the setup of a run
+  void report_timestep();
+  // energy the dampers have dissipated, counted from the first run after
+  // a compute asked for it (compute brittle/energy); the same on all ranks
+  void request_energy_accounting() { accounting = 1; }
+  double dissipated_energy() const { return dissipated; }
+
   double youngs_modulus(int type) const { return youngs[type]; }
   double poisson_ratio(int type) const { return poisson[type]; }
 
@@ -89,6 +112,9 @@ class BondBrittle : public Bond {
   int nslots;                  // state slots per atom asked for
   int any_damping;
   double max_length;           // longest reference length, for comm estimates
+  double guard;                // safety fraction of the critical step; 0: no check
+  int accounting;              // 1: accumulate the dampers' work
+  double dissipated;           // damping work on all bonds, accumulated
   BrittleState state;
 
   int sampling;
@@ -103,6 +129,7 @@ class BondBrittle : public Bond {
   void collect_stale_slots();
   void tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,
              double dely);
+  double bond_length0(int k, int m);
 };
 
 }    // namespace LAMMPS_NS

@@ -27,8 +27,10 @@ class BrittleState {
   static constexpr const char *ARRAY_NAME = "brittle_state";
   static constexpr int DEFAULT_SLOTS = 6;
 
-  // BROKEN: no cohesion, a compression-only contact unless NO_CONTACT
-  enum SlotFlag { BROKEN = 1, NO_CONTACT = 2 };
+  // BROKEN: no cohesion, a compression-only contact unless NO_CONTACT;
+  // DROPPED: a broken bond whose crack opened wide, removed from the bond
+  // topology (the slot stays, so the rupture is still counted)
+  enum SlotFlag { BROKEN = 1, NO_CONTACT = 2, DROPPED = 4 };
 
   // Make sure the storage fix exists with at least nslots slots.
   // Creates "fix BRITTLE_STATE all property/atom i2_brittle_state N",

@@ -23,7 +23,7 @@ using namespace FixConst;
 using namespace BrittleDEM;
 
 namespace {
-constexpr int PACK = 8;    // doubles per rupture in the all-gather
+constexpr int PACK = 9;    // doubles per rupture in the all-gather
 // pairs of bonds whose directions are this close to 60 degrees are adjacent
 constexpr double ADJACENT_TOLERANCE = 0.3;
 constexpr int MAX_BONDS = 16;    // bonds per disk the criterion looks at
@@ -42,7 +42,7 @@ BondSample sample(const BondBrittle::DiskBond &b)
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), rule(ALL), contact(1), intact_pairs_only(1),
     record(nullptr), bond(nullptr),
-    peratom(nullptr)
+    peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
 {
   if (narg < 6)
     error->all(FLERR, "Illegal fix brittle/break command: expected "
@@ -115,7 +115,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   }
 
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
+  restart_global = 1;
   global_freq = nevery;
   extvector = 0;
   peratom_flag = 1;
@@ -170,18 +171,25 @@ void FixBrittleBreak::check(bool allow_break)
   double **x = atom->x;
   const double *radius = atom->radius;
 
+  state.bind(lmp);
   std::vector<Rupture> mine;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
+    // counts from the state, which keeps the bonds dropped from the topology
+    int nbonds = 0, nbroken = 0;
+    for (int q = 0; q < state.nslots; q++) {
+      const tagint p = state.partner(k, q);
+      if (p == 0) continue;
+      const bool broken = state.flags(k, q) & BrittleState::BROKEN;
+      nbonds++;
+      nbroken += broken;
+      if (tag[k] < p) counts[broken ? 1 : 0] += 1.0;    // once each
+    }
+    if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
+
     const BondBrittle::DiskBond *bonds;
     const int n = bond->sampled_bonds(k, bonds);
-    int nbroken = 0;
-    for (int q = 0; q < n; q++) {
-      nbroken += bonds[q].broken;
-      if (tag[k] < tag[bonds[q].partner]) counts[bonds[q].broken ? 1 : 0] += 1.0;    // once each
-    }
-    if (n > 0) peratom[k][1] = (double) nbroken / n;
     if (!(mask[k] & groupbit) || n < 2) continue;
 
     // the bonds in counter-clockwise order (insertion sort: at most a few)
@@ -215,9 +223,11 @@ void FixBrittleBreak::check(bool allow_break)
       counts[2] = std::max(counts[2], ratio);
       if (allow_break && ratio >= 1.0) {
         const tagint ta = tag[k], tb = tag[c.partner];
+        // a broken bond keeps only its compressive contact energy
+        const double released = 0.5 * c.T * c.dt + (c.dn > 0.0 ? 0.5 * c.N * c.dn : 0.0);
         mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
                         0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
-                        tag[k], tag[o.partner]});
+                        tag[k], tag[o.partner], released});
       }
     }
   }
@@ -233,6 +243,12 @@ void FixBrittleBreak::check(bool allow_break)
   stats[1] = all[1] + nbreak;
   stats[2] = nbreak;
   stats[3] = all[2];
+  if (!breaks.empty()) {
+    released_before = released_total;
+    break_step = update->ntimestep;
+  }
+  for (const Rupture &r : breaks) released_total += r.released;
+  stats[4] = released_total;
 }
 
 /* ----------------------------------------------------------------------
@@ -247,7 +263,7 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   send.reserve(mine.size() * PACK);
   for (const Rupture &r : mine)
     send.insert(send.end(), {(double) r.a, (double) r.b, r.ratio, r.K, r.xm, r.ym,
-                             (double) r.disk, (double) r.other});
+                             (double) r.disk, (double) r.other, r.released});
   const int nsend = (int) send.size();
   std::vector<int> sizes(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&nsend, 1, MPI_INT, sizes.data(), 1, MPI_INT, world);
@@ -262,7 +278,7 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   for (int q = 0; q < total; q += PACK) {
     const double *v = &recv[q];
     all.push_back({(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6],
-                   (tagint) v[7]});
+                   (tagint) v[7], v[8]});
   }
   // by bond, then the largest ratio first, then the smaller disk ID
   std::sort(all.begin(), all.end(), [](const Rupture &p, const Rupture &q) {
@@ -300,6 +316,25 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
 }
 
 /* ---------------------------------------------------------------------- */
+
+double FixBrittleBreak::released_energy() const
+{
+  return update->ntimestep == break_step ? released_before : released_total;
+}
+
+// the released energy continues across restarts
+void FixBrittleBreak::write_restart(FILE *fp)
+{
+  const int size = sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(&released_total, sizeof(double), 1, fp);
+}
+
+void FixBrittleBreak::restart(char *buf)
+{
+  std::memcpy(&released_total, buf, sizeof(double));
+  stats[4] = released_total;
+}
 
 double FixBrittleBreak::compute_vector(int n)
 {

@@ -14,6 +14,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #ifndef LMP_FIX_BRITTLE_BREAK_H
 #define LMP_FIX_BRITTLE_BREAK_H
 
+#include "brittle_state.h"
 #include "fix.h"
 
 #include <cstdio>
@@ -41,7 +42,14 @@ class FixBrittleBreak : public Fix {
     double K;             // K_tt
     double xm, ym;        // bond midpoint
     tagint disk, other;   // the disk of the pair and the other bond's partner
+    double released;      // elastic energy the bond loses by breaking
   };
+  // elastic energy released by the ruptures so far (the same on all ranks).
+  // The bond energy of a step is tallied before that step's check, so the
+  // bonds broken at the current step are not yet counted as released.
+  double released_energy() const;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
  private:
   enum Rule { ALL, WORST };
@@ -51,8 +59,12 @@ class FixBrittleBreak : public Fix {
   int intact_pairs_only;    // pairs with a broken bond are skipped (MODEL convention)
   FILE *record;
   class BondBrittle *bond;
+  BrittleState state;
   double **peratom;      // max K_tt/K_IC of the disk's pairs, damage fraction
-  double stats[4];       // intact, broken, broken in the last check, max K_tt/K_IC
+  double stats[5];       // intact, broken, broken in the last check, max K_tt/K_IC, released
+  double released_total;
+  double released_before;    // released_total before the check of break_step
+  bigint break_step;
 
   void check(bool allow_break);
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);

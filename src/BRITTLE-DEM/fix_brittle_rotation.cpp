@@ -5,9 +5,14 @@
 #include "fix_brittle_rotation.h"
 
 #include "atom.h"
+#include "bond_brittle.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "update.h"
+
+#include <cmath>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -21,7 +26,7 @@ FixBrittleRotation::FixBrittleRotation(LAMMPS *lmp, int narg, char **arg) : Fix(
 
 int FixBrittleRotation::setmask()
 {
-  return POST_INTEGRATE | PRE_FORCE | MIN_PRE_FORCE;
+  return POST_INTEGRATE | PRE_FORCE | MIN_PRE_FORCE | PRE_NEIGHBOR | MIN_PRE_NEIGHBOR;
 }
 
 void FixBrittleRotation::init()
@@ -29,17 +34,66 @@ void FixBrittleRotation::init()
   if (!state.bind(lmp)) error->all(FLERR, "Fix {} needs the per-atom state of bond brittle", style);
 }
 
+void FixBrittleRotation::setup_pre_neighbor()
+{
+  pre_neighbor();
+}
+
+void FixBrittleRotation::min_pre_neighbor()
+{
+  pre_neighbor();
+}
+
+void FixBrittleRotation::pre_neighbor()
+{
+  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
+  if (bond) bond->drop_open_cracks();
+}
+
+void FixBrittleRotation::setup(int)
+{
+  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
+  if (bond) bond->report_timestep();
+}
+
 // the integrators have drifted x with the half-step velocity: drift theta
-// with the half-step spin, so theta stays the time integral of omega_z
+// with the half-step spin, so theta stays the time integral of omega_z.
+// The same pass checks that the step left every number finite (the forces
+// are those of the last step): a cheap check that names the atoms at once
+// instead of a NaN spreading through the lattice.
 void FixBrittleRotation::post_integrate()
 {
   state.bind(lmp);
   const double dt = update->dt;
-  double **omega = atom->omega;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **omega = atom->omega, **torque = atom->torque;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++)
+  constexpr int MAX_NAMED = 5;
+  tagint bad[MAX_NAMED];
+  int nbad = 0;
+  for (int i = 0; i < nlocal; i++) {
     if (mask[i] & groupbit) state.set_theta(i, state.theta(i) + dt * omega[i][2]);
+    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + f[i][0] + f[i][1] + omega[i][2] +
+        torque[i][2] + state.theta(i);
+    if (!std::isfinite(sum)) {
+      if (nbad < MAX_NAMED) bad[nbad] = atom->tag[i];
+      nbad++;
+    }
+  }
+  if (nbad) stop_if_not_finite(nbad, bad);
+}
+
+void FixBrittleRotation::stop_if_not_finite(int nbad, const tagint *bad)
+{
+  std::string ids;
+  for (int k = 0; k < std::min(nbad, 5); k++) ids += " " + std::to_string(bad[k]);
+  if (nbad > 5) ids += " ...";
+  error->one(FLERR,
+             "Bond brittle: non-finite position, velocity, force or torque at step {} on {} "
+             "atom(s), IDs{}: the time step is probably too large for the bond stiffness "
+             "(see the critical time step printed at setup)",
+             update->ntimestep, nbad, ids);
 }
 
 void FixBrittleRotation::setup_pre_force(int)

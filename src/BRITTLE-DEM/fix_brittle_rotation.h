@@ -2,6 +2,10 @@
    BRITTLE-DEM: internal fix that integrates each disk's rotation angle
    (theta += dt omega_z, after the integrators' drift) and sends theta to
    ghost atoms before every force computation. Created by bond brittle.
+   It also guards the run: the critical time step is reported at setup,
+   and a non-finite position, velocity, force or torque stops the run
+   naming the atoms. Before each re-neighboring it lets bond brittle drop
+   widely opened cracks from the topology.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -25,6 +29,10 @@ class FixBrittleRotation : public Fix {
   FixBrittleRotation(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup(int) override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
+  void min_pre_neighbor() override;
   void setup_pre_force(int) override;
   void post_integrate() override;
   void pre_force(int) override;
@@ -36,6 +44,7 @@ class FixBrittleRotation : public Fix {
  private:
   BrittleState state;
   void send_theta_to_ghosts();
+  void stop_if_not_finite(int nbad, const tagint *bad);
 };
 
 }    // namespace LAMMPS_NS

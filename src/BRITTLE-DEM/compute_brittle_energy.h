@@ -1,0 +1,42 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: compute brittle/energy, the energy account of a bonded
+   disk system, for thermo output:
+     1 bond elastic energy (intact bonds and closed cracks)
+     2 translational kinetic energy
+     3 rotational kinetic energy of discs, I = m r^2 / 2
+     4 energy dissipated by the bonds' damping (accumulated)
+     5 elastic energy released by ruptures (accumulated, fix brittle/break)
+     6 work done by the boundaries (accumulated, fix brittle/boundary)
+   The scalar is 1 + 2 + 3 + 4 + 5 - 6, constant up to the integration
+   error. The group is ignored: every term is of the whole system.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(brittle/energy,ComputeBrittleEnergy);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_BRITTLE_ENERGY_H
+#define LMP_COMPUTE_BRITTLE_ENERGY_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeBrittleEnergy : public Compute {
+ public:
+  ComputeBrittleEnergy(class LAMMPS *, int, char **);
+  ~ComputeBrittleEnergy() override;
+  void init() override;
+  double compute_scalar() override;
+  void compute_vector() override;
+
+ private:
+  class BondBrittle *bond;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,114 @@
+/* ----------------------------------------------------------------------
+   BRITTLE-DEM: fix brittle/boundary (see fix_brittle_boundary.h)
+------------------------------------------------------------------------- */
+
+#include "fix_brittle_boundary.h"
+
+#include "atom.h"
+#include "error.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   fix ID group brittle/boundary vx vy   (each a velocity or NULL)
+------------------------------------------------------------------------- */
+
+FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), power(0.0), work_done(0.0)
+{
+  if (narg != 5)
+    error->all(FLERR, "Illegal fix brittle/boundary command: expected "
+                      "'fix ID group brittle/boundary vx vy' (a velocity or NULL each)");
+  for (int c = 0; c < 2; c++) {
+    held[c] = strcmp(arg[3 + c], "NULL") != 0;
+    velocity[c] = held[c] ? utils::numeric(FLERR, arg[3 + c], false, lmp) : 0.0;
+    reaction[c] = 0.0;
+  }
+  if (!held[0] && !held[1])
+    error->all(FLERR, "Fix brittle/boundary: vx and vy are both NULL, nothing is held");
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  restart_global = 1;
+  dynamic_group_allow = 0;
+}
+
+int FixBrittleBoundary::setmask()
+{
+  return POST_FORCE | MIN_POST_FORCE;
+}
+
+// the held components take their velocity now, so no other command has to
+void FixBrittleBoundary::setup(int)
+{
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int c = 0; c < 2; c++)
+        if (held[c]) v[i][c] = velocity[c];
+  hold(false);
+}
+
+void FixBrittleBoundary::min_setup(int)
+{
+  hold(false);
+}
+
+void FixBrittleBoundary::post_force(int)
+{
+  hold(true);
+}
+
+void FixBrittleBoundary::min_post_force(int)
+{
+  hold(false);
+}
+
+// remove the force on the held components; the work is the trapezoid
+// rule of the power over the step
+void FixBrittleBoundary::hold(bool count_work)
+{
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  double mine[3] = {0.0, 0.0, 0.0}, all[3];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int c = 0; c < 2; c++)
+        if (held[c]) {
+          mine[c] += f[i][c];
+          mine[2] -= f[i][c] * velocity[c];
+          f[i][c] = 0.0;
+        }
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  reaction[0] = all[0];
+  reaction[1] = all[1];
+  if (count_work) work_done += 0.5 * update->dt * (power + all[2]);
+  power = all[2];
+}
+
+double FixBrittleBoundary::compute_vector(int n)
+{
+  return n < 2 ? reaction[n] : work_done;
+}
+
+void FixBrittleBoundary::write_restart(FILE *fp)
+{
+  const double list[2] = {work_done, power};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+void FixBrittleBoundary::restart(char *buf)
+{
+  double list[2];
+  std::memcpy(list, buf, sizeof(list));
+  work_done = list[0];
+  power = list[1];
+}

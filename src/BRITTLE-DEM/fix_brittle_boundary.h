@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: fix brittle/boundary, a displacement-controlled boundary
+   that keeps account of its work. The group's atoms move with the given
+   velocity components (NULL: that component is free, so a boundary can
+   be a frictionless moving wall); the force on a held component is
+   removed, as fix setforce does, and the boundary's work
+   W = integral of -(force removed) . v dt is accumulated.
+   Global vector: reaction fx, fy (force of the body on the group, as
+   fix setforce reports it) and the work W.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(brittle/boundary,FixBrittleBoundary);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_BRITTLE_BOUNDARY_H
+#define LMP_FIX_BRITTLE_BOUNDARY_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixBrittleBoundary : public Fix {
+ public:
+  FixBrittleBoundary(class LAMMPS *, int, char **);
+  int setmask() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  double work() const { return work_done; }
+
+ private:
+  double velocity[2];
+  int held[2];
+  double reaction[2];
+  double power;        // the boundary's power at the last force computation
+  double work_done;
+
+  void hold(bool count_work);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
