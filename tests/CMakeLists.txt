@@ -24,7 +24,13 @@ brittle_gtest(test_parallel)
 target_compile_definitions(test_parallel PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME parallel_np2
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root --oversubscribe
-          ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_parallel> ${MPIEXEC_POSTFLAGS})
+          ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_parallel> ${MPIEXEC_POSTFLAGS}
+          --gtest_filter=-Parallel.CrackAlongTheSubdomainBoundary*)
+add_test(NAME stability_mpi_boundary
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root --oversubscribe
+          ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_parallel> ${MPIEXEC_POSTFLAGS}
+          --gtest_filter=Parallel.CrackAlongTheSubdomainBoundary*)
+set_tests_properties(stability_mpi_boundary PROPERTIES LABELS stability)
 
 # --- the launcher and bad input: each fault must stop with its own message
 set(LMP $<TARGET_FILE:lmp_brittle>)
@@ -102,3 +108,22 @@ add_test(NAME example_tension_panels COMMAND test_example_panels)
 brittle_gtest(test_example_kfield)
 target_compile_definitions(test_example_kfield PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME example_boundary_layer COMMAND test_example_kfield)
+
+# --- stability suite: ctest -L stability
+brittle_gtest(test_stability)
+target_compile_definitions(test_stability PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME stability COMMAND test_stability)
+set_tests_properties(stability PROPERTIES LABELS stability)
+# the guard warns at setup; above the critical step the run then diverges and
+# stops naming the atoms; just below it the run completes (the estimate is sharp)
+function(guard_case name factor regex)
+  add_test(NAME stability_guard_${name}
+    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor ${factor})
+  set_tests_properties(stability_guard_${name} PROPERTIES LABELS stability
+    PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+guard_case(1.5x_warns_then_stops 1.5
+  "WARNING: Bond brittle: timestep [0-9.e-]+ exceeds 0.5 of the critical time step.*ERROR on proc 0: Bond brittle: unstable run at step [0-9]+: .* on [0-9]+ atom.s., IDs [0-9]")
+guard_case(1.02x_diverges 1.02 "ERROR on proc 0: Bond brittle: unstable run at step")
+guard_case(0.98x_completes 0.98 "timestep [0-9.e-]+ exceeds 0.5.*guard: run completed")
+set_tests_properties(stability_guard_0.98x_completes PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")

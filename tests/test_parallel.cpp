@@ -4,6 +4,7 @@
 
 #include "atom.h"
 #include "brittle_state.h"
+#include "domain.h"
 #include "input.h"
 #include "lammps.h"
 
@@ -168,5 +169,43 @@ TEST(Parallel, CracksGrowTheSameOnTwoRanksAsOnOne)
   });
   EXPECT_GT(many.size(), 20u);
   EXPECT_EQ(unpaired, 0u);
+  EXPECT_LT(mismatch, 1e-9) << "different broken sets or peak loads";
+}
+
+// the double-edge-notch panel on a 1 x 2 processor grid: the sub-domain
+// boundary lies on the crack line, so the crack runs along it, with the
+// disks of the row below the line on the boundary itself
+TEST(Parallel, CrackAlongTheSubdomainBoundaryBreaksTheSameBonds)
+{
+  auto run = [](LammpsSession &s) {
+    s.cmd("processors 1 * 1\nvariable Ld index 11\nvariable transits index 10\n"
+          "variable scene index dent");
+    s.lmp->input->file(BRITTLE_SOURCE_DIR "/examples/tension-panel/in.panel");
+  };
+  std::vector<std::pair<long, long>> many;
+  double value_many, gap = 0.0;
+  {
+    LammpsSession s(MPI_COMM_WORLD);
+    run(s);
+    many = broken_copies(s);
+    value_many = s.equal_variable("value");
+    // distance of the inner sub-domain boundary from the crack line
+    double lo = s.lmp->domain->sublo[1], hi = s.lmp->domain->subhi[1];
+    const double yc = s.equal_variable("yc");
+    double mine = rank() == 0 ? std::fabs(hi - yc) : std::fabs(lo - yc), all;
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    gap = all;
+  }
+  const double mismatch = on_rank0([&] {
+    LammpsSession s(MPI_COMM_SELF);
+    run(s);
+    const auto one = broken_copies(s);
+    std::printf("crack along the sub-domain boundary (%.3f d from the crack line): %zu broken "
+                "bond copies on %d ranks, %zu on 1; Sigma_max sqrt(L) %.6f vs %.6f\n",
+                gap, many.size(), nranks(), one.size(), value_many, s.equal_variable("value"));
+    return (one == many) ? std::fabs(s.equal_variable("value") - value_many) : 1e300;
+  });
+  EXPECT_LT(gap, 0.5 * std::sqrt(3.0) / 2.0) << "the sub-domain boundary is not on the crack line";
+  EXPECT_GT(many.size(), 20u);
   EXPECT_LT(mismatch, 1e-9) << "different broken sets or peak loads";
 }

@@ -539,10 +539,12 @@ double BondBrittle::bond_length0(int k, int m)
   const tagint p = atom->bond_atom[k][m];
   const int s = state.find(k, p);
   if (s >= 0) return state.l0(k, s);
-  const int idx = atom->map(p);    // no reference state yet: the present length
+  // no reference state yet: the present length, by minimum image, since
+  // before the first run there are no ghost atoms
+  const int idx = atom->map(p);
   if (idx < 0) return 2.0 * atom->radius[k];
-  const int b = domain->closest_image(k, idx);
-  const double dx = atom->x[b][0] - atom->x[k][0], dy = atom->x[b][1] - atom->x[k][1];
+  double dx = atom->x[idx][0] - atom->x[k][0], dy = atom->x[idx][1] - atom->x[k][1], dz = 0.0;
+  domain->minimum_image(dx, dy, dz);
   return std::sqrt(dx * dx + dy * dy);
 }
 
@@ -584,7 +586,7 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
 
 void BondBrittle::report_timestep()
 {
-  if (guard <= 0.0) return;
+  if (guard <= 0.0 || update->nsteps == 0) return;    // nothing to guard in a run 0
   const TimestepEstimate t = critical_timestep();
   if (!std::isfinite(t.dt())) return;    // no stiffness at all
   const double ratio = update->dt / t.dt();

@@ -67,6 +67,7 @@ void FixBrittleRotation::post_integrate()
   const double dt = update->dt;
   double **x = atom->x, **v = atom->v, **f = atom->f;
   double **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   constexpr int MAX_NAMED = 5;
@@ -76,7 +77,11 @@ void FixBrittleRotation::post_integrate()
     if (mask[i] & groupbit) state.set_theta(i, state.theta(i) + dt * omega[i][2]);
     const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + f[i][0] + f[i][1] + omega[i][2] +
         torque[i][2] + state.theta(i);
-    if (!std::isfinite(sum)) {
+    // a runaway: moving its radius or turning a radian in one step, which
+    // no contact can resolve; the sign of an instability before overflow
+    const double step2 = dt * dt * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
+    const bool runaway = step2 > radius[i] * radius[i] || std::fabs(dt * omega[i][2]) > 1.0;
+    if (!std::isfinite(sum) || runaway) {
       if (nbad < MAX_NAMED) bad[nbad] = atom->tag[i];
       nbad++;
     }
@@ -90,9 +95,10 @@ void FixBrittleRotation::stop_if_not_finite(int nbad, const tagint *bad)
   for (int k = 0; k < std::min(nbad, 5); k++) ids += " " + std::to_string(bad[k]);
   if (nbad > 5) ids += " ...";
   error->one(FLERR,
-             "Bond brittle: non-finite position, velocity, force or torque at step {} on {} "
-             "atom(s), IDs{}: the time step is probably too large for the bond stiffness "
-             "(see the critical time step printed at setup)",
+             "Bond brittle: unstable run at step {}: non-finite position, velocity, force or "
+             "torque, or a disk moving its radius or turning 1 rad in one step, on {} atom(s), "
+             "IDs{}: the time step is probably too large for the bond stiffness (see the "
+             "critical time step printed at setup, or use brittle/timestep)",
              update->ntimestep, nbad, ids);
 }
 

@@ -3,8 +3,9 @@
    (theta += dt omega_z, after the integrators' drift) and sends theta to
    ghost atoms before every force computation. Created by bond brittle.
    It also guards the run: the critical time step is reported at setup,
-   and a non-finite position, velocity, force or torque stops the run
-   naming the atoms. Before each re-neighboring it lets bond brittle drop
+   and a non-finite position, velocity, force or torque, or a disk that
+   moves its radius or turns 1 rad in one step, stops the run naming the
+   atoms. Before each re-neighboring it lets bond brittle drop
    widely opened cracks from the topology.
 ------------------------------------------------------------------------- */
 
