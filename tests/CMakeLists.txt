@@ -14,6 +14,13 @@ add_executable(test_contact_law test_contact_law.cpp)
 target_link_libraries(test_contact_law PRIVATE brittledem GTest::gtest GTest::gtest_main)
 add_test(NAME contact_law COMMAND test_contact_law)
 
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_executable(test_timestep test_timestep.cpp)
+target_link_libraries(test_timestep PRIVATE brittledem Eigen3::Eigen GTest::gtest GTest::gtest_main)
+target_compile_options(test_timestep PRIVATE -Wall -Wextra)
+add_test(NAME timestep COMMAND test_timestep)
+set_tests_properties(timestep PROPERTIES LABELS stability)
+
 brittle_gtest(test_bond_brittle)
 add_test(NAME bond_brittle COMMAND test_bond_brittle)
 
