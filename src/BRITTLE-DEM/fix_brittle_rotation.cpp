@@ -80,7 +80,8 @@ void FixBrittleRotation::post_integrate()
     // a runaway: moving its radius or turning a radian in one step, which
     // no contact can resolve; the sign of an instability before overflow
     const double step2 = dt * dt * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
-    const bool runaway = step2 > radius[i] * radius[i] || std::fabs(dt * omega[i][2]) > 1.0;
+    const bool runaway = (radius[i] > 0.0 && step2 > radius[i] * radius[i]) ||
+        std::fabs(dt * omega[i][2]) > 1.0;
     if (!std::isfinite(sum) || runaway) {
       if (nbad < MAX_NAMED) bad[nbad] = atom->tag[i];
       nbad++;
