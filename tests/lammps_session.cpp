@@ -96,6 +96,15 @@ SnapshotDifference difference(const Snapshot &a, const Snapshot &b)
   return d;
 }
 
+LatticeSpec free_patch(int nx, int ny)
+{
+  LatticeSpec spec;
+  spec.nx = nx;
+  spec.ny = ny;
+  spec.boundary = "s s p";
+  return spec;
+}
+
 std::string lattice_deck(const LatticeSpec &s)
 {
   std::ostringstream d;

@@ -50,6 +50,9 @@ struct LatticeSpec {
   double margin = 0.0;          // empty space around a free patch, in lattice units
 };
 
+// a patch with free edges (shrink-wrapped), nx by ny cells
+LatticeSpec free_patch(int nx, int ny);
+
 // commands that build a bonded hexagonal disk lattice (d = 1, m = 1) in lj units
 std::string lattice_deck(const LatticeSpec &spec);
 

@@ -174,10 +174,7 @@ TEST(Stability, NinetyPercentOfTheEstimateStaysBounded)
 TEST(Stability, SuddenReleaseClosesTheEnergyBalance)
 {
   LammpsSession s;
-  LatticeSpec spec;
-  spec.nx = 20;
-  spec.ny = 12;
-  spec.boundary = "s s p";
+  LatticeSpec spec = free_patch(20, 12);
   spec.bond_extra = "damp 0.05";
   s.cmd(lattice_deck(spec));
   s.cmd("run 0\n"
@@ -245,10 +242,7 @@ TEST(Stability, PulledPanelBalancesTheBoundaryWork)
 TEST(Stability, LargeRigidRotationOfACrackedBody)
 {
   LammpsSession s;
-  LatticeSpec spec;
-  spec.nx = 10;
-  spec.ny = 6;
-  spec.boundary = "s s p";
+  LatticeSpec spec = free_patch(10, 6);
   s.cmd(lattice_deck(spec));
   s.cmd("run 0\nbrittle/crack 2.2 2.9 7.7 3.3");
   s.cmd("fix break all brittle/break 10 kic 1.0\n"
@@ -266,7 +260,7 @@ TEST(Stability, LargeRigidRotationOfACrackedBody)
   }
   s.cmd("variable kmax equal f_break[4]");
   std::printf("cracked body (%.0f broken bonds) turned 400 deg about an outside point: max |f| "
-              "= %.2e, max |torque| = %.2e (kn d = 1.2e4), ebond = %.2e, max K/K_IC = %.2e, "
+              "= %.2e, max |torque| = %.2e (kn d = 6.7e3), ebond = %.2e, max K/K_IC = %.2e, "
               "broken %.0f\n",
               cracked, fmax, tmax, s.thermo("ebond"), s.equal_variable("kmax"),
               s.equal_variable("broken"));
@@ -283,10 +277,7 @@ TEST(Stability, LargeRigidRotationOfACrackedBody)
 TEST(Stability, FreeFragmentFliesOff)
 {
   LammpsSession s;
-  LatticeSpec spec;
-  spec.nx = 8;
-  spec.ny = 5;
-  spec.boundary = "s s p";
+  LatticeSpec spec = free_patch(8, 5);
   s.cmd(lattice_deck(spec));
   s.cmd("run 0");
   // the top-row disk at (4, 5 sqrt3), cut out by a hexagon of radius 0.55
