@@ -136,3 +136,7 @@ guard_case(1.5x_warns_then_stops 1.5
 guard_case(1.02x_diverges 1.02 "ERROR on proc 0: Bond brittle: unstable run at step")
 guard_case(0.98x_completes 0.98 "timestep [0-9.e-]+ exceeds 0.5.*guard: run completed")
 set_tests_properties(stability_guard_0.98x_completes PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+add_test(NAME stability_guard_non_finite_names_atom
+  COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 0.3 -var inject 1)
+set_tests_properties(stability_guard_non_finite_names_atom PROPERTIES LABELS stability
+  PASS_REGULAR_EXPRESSION "ERROR on proc 0: Bond brittle: unstable run at step 1: .* on 1 atom.s., IDs 5:")
