@@ -1,0 +1,315 @@
+#!/usr/bin/python3
+"""REPORT.md and its figures from the stored sweep results (benchmarks/sweep.py).
+
+    /usr/bin/python3 benchmarks/report.py [--results benchmarks/results/sweep] [--out REPORT.md]
+
+Every number in the report comes from the JSON lines the decks wrote; the
+rate-converged value of a case is 2 v(2T) - v(T) from its two runs.
+"""
+import argparse
+import collections
+import datetime
+import json
+import math
+import os
+import platform
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt    # noqa: E402
+import numpy as np                 # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep    # noqa: E402
+
+ROOT = sweep.ROOT
+PANELS = ("mt", "dent")
+NAMES = {"mt": "middle crack", "dent": "double edge notch", "beam": "pre-cracked beam",
+         "biaxial": "biaxial plate"}
+
+
+def lefm(scene, x):
+    """MODEL.md 5.1: Sigma_max sqrt(L)/K_IC for a/L = x."""
+    if scene == "mt":
+        return math.sqrt(math.cos(math.pi * x)) / (math.sqrt(math.pi * x) * (1 - 0.1 * x ** 2 + 0.96 * x ** 4))
+    return math.sqrt(1 - 2 * x) / (math.sqrt(math.pi * x) * (1.122 - 1.122 * x - 0.82 * x ** 2
+                                                            + 3.768 * x ** 3 - 3.04 * x ** 4))
+
+
+def cases_from(runs):
+    """Group the runs by case; Richardson over the two rates."""
+    by_case = collections.defaultdict(list)
+    for r in runs.values():
+        by_case[r["case"]].append(r)
+    rows = []
+    for key, rs in sorted(by_case.items()):
+        rs.sort(key=lambda r: r["transits"])
+        fast, slow = rs[0], rs[-1]
+        two = len(rs) >= 2 and slow["transits"] == 2 * fast["transits"]
+        value = 2 * slow["value"] - fast["value"] if two else slow["value"]
+        ref = slow["reference"]
+        scene = slow.get("scene", key.split("-")[0])
+        row = dict(case=key, scene=scene, Ld=int(slow["Ld"]), phi=float(slow.get("phi", 0)),
+                   aL=slow.get("aL"), particles=slow.get("particles"), bonds=slow.get("bonds"),
+                   steps=sum(r["steps"] for r in rs), ranks=slow.get("ranks", 1),
+                   wall_s=sum(r["wall_s"] for r in rs),
+                   peak_rss_mb=max(r.get("peak_rss_mb", 0) for r in rs),
+                   value_fast=fast["value"], value_slow=slow["value"], value=value,
+                   extrapolated=two, reference=ref, error=value / ref - 1.0,
+                   kink=slow.get("kink_deg", slow.get("kink")),
+                   energy_balance=slow.get("energy_balance"), runs=len(rs))
+        row["exact"] = exact_of(row)
+        row["error_vs_exact"] = None if row["exact"] is None else value / row["exact"] - 1.0
+        rows.append(row)
+    return rows
+
+
+def exact_of(row):
+    if row["phi"] != 0.0:
+        return None
+    if row["scene"] in PANELS and row["aL"] is not None:
+        for k, a in enumerate(sweep.AL):
+            num, den = map(float, a.split("/"))
+            if abs(num / den - row["aL"]) < 1e-5:
+                table = sweep.EXACT.get((row["scene"], row["Ld"]))
+                return table[k] if table else None
+    if row["scene"] == "beam":
+        return sweep.EXACT_BEAM.get(row["Ld"])
+    return None
+
+
+def fit_order(lds, errs):
+    """Slope of log|error| against log(L/d): |error| ~ (L/d)^-p."""
+    pts = [(math.log(l), math.log(abs(e))) for l, e in zip(lds, errs) if e != 0.0]
+    if len(pts) < 2:
+        return None
+    x, y = np.array(pts).T
+    return -float(np.polyfit(x, y, 1)[0])
+
+
+def machine():
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{os.cpu_count()} cores, {model}, {platform.system()} {platform.release()}"
+
+
+def figure_panels(rows, path):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    xs = np.linspace(0.12, 0.29, 60)
+    for ax, scene in zip(axes, PANELS):
+        ax.plot(xs, [lefm(scene, x) for x in xs], "k-", lw=1.5, label="LEFM (MODEL 5.1)")
+        for Ld in sorted({r["Ld"] for r in rows if r["scene"] == scene}):
+            pts = sorted((r["aL"], r["value"]) for r in rows
+                         if r["scene"] == scene and r["Ld"] == Ld and r["phi"] == 0.0)
+            if pts:
+                ax.plot(*zip(*pts), "o-", ms=4, label=f"L/d = {Ld}")
+            rot = [(r["aL"], r["value"]) for r in rows if r["scene"] == scene and r["Ld"] == Ld
+                   and r["phi"] != 0.0]
+            if rot:
+                ax.plot(*zip(*rot), "s", mfc="none", ms=7, label=f"L/d = {Ld}, lattice turned pi/6")
+        ax.set_title(NAMES[scene])
+        ax.set_xlabel("a/L")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel(r"$\Sigma_{max}\sqrt{L}/K_{IC}$")
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def figure_convergence(rows, path):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    orders = {}
+    for scene in PANELS + ("beam",):
+        for aL in sorted({r["aL"] for r in rows if r["scene"] == scene}, key=lambda a: a or 0):
+            pts = sorted((r["Ld"], r["error"]) for r in rows
+                         if r["scene"] == scene and r["aL"] == aL and r["phi"] == 0.0)
+            if len(pts) < 2:
+                continue
+            lds, errs = zip(*pts)
+            p = fit_order(lds, errs)
+            orders[(scene, aL)] = p
+            label = f"{scene}" + (f" a/L={aL:.3f}" if aL else "") + (f": p = {p:.2f}" if p is not None else "")
+            ax.loglog(lds, [abs(e) for e in errs], "o-", ms=4, label=label)
+    ax.set_xlabel("L/d")
+    ax.set_ylabel("|error| against LEFM")
+    ax.grid(alpha=0.3, which="both")
+    if orders:
+        ax.legend(fontsize=6, ncol=2)
+    ax.set_title("|error| ~ (L/d)^-p, fitted order p per series")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return orders
+
+
+def figure_cost(rows, path):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for scene in ("mt", "dent", "beam", "biaxial"):
+        by_ld = collections.defaultdict(list)
+        for r in rows:
+            if r["scene"] == scene and r["phi"] == 0.0:
+                by_ld[r["Ld"]].append(r)
+        if not by_ld:
+            continue
+        pts = []
+        for Ld, rs in sorted(by_ld.items()):
+            wall = sum(r["wall_s"] for r in rs) / len(rs)
+            err = max(abs(r["error"]) for r in rs)
+            pts.append((wall, err, Ld))
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=NAMES[scene])
+        for w, e, Ld in pts:
+            ax.annotate(f"{Ld}", (w, e), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    ax.set_xlabel("wall time per case, two rates (s)")
+    ax.set_ylabel("largest |error| against LEFM over a/L")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax.set_title("cost of accuracy (labels: L/d)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def figure_beam(rows, path):
+    pts = sorted((r["Ld"], r["value"]) for r in rows if r["scene"] == "beam" and r["phi"] == 0.0)
+    if not pts:
+        return False
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.plot(*zip(*pts), "o-", label="BRITTLE-DEM (rate-extrapolated)")
+    ex = sorted(sweep.EXACT_BEAM.items())
+    ax.plot(*zip(*ex), "s--", mfc="none", label="exact model, first rupture (MODEL 6)")
+    ax.plot([22, 44, 88], [0.90, 0.95, 0.98], "^:", label="paper")
+    ax.axhline(1.0, color="k", lw=1)
+    ax.set_xscale("log", base=2)
+    ax.set_xticks([22, 44, 88])
+    ax.set_xticklabels(["22", "44", "88"])
+    ax.set_xlabel("L/d")
+    ax.set_ylabel(r"$P_{max}/(0.3710\,K_{IC}\sqrt{L})$")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def reading(rows):
+    """Which L/d reaches 5, 2 and 1% against LEFM, and at what cost."""
+    lines = []
+    for scene in ("mt", "dent", "beam"):
+        by_ld = collections.defaultdict(list)
+        for r in rows:
+            if r["scene"] == scene and r["phi"] == 0.0:
+                by_ld[r["Ld"]].append(r)
+        if not by_ld:
+            continue
+        worst = {Ld: max(abs(r["error"]) for r in rs) for Ld, rs in by_ld.items()}
+        cost = {Ld: sum(r["wall_s"] for r in rs) / len(rs) for Ld, rs in by_ld.items()}
+        parts = []
+        for tol in (0.05, 0.02, 0.01):
+            ok = [Ld for Ld in sorted(worst) if worst[Ld] <= tol]
+            if ok:
+                parts.append(f"{100 * tol:.0f}%: L/d = {ok[0]} ({cost[ok[0]]:.0f} s per case)")
+            else:
+                parts.append(f"{100 * tol:.0f}%: not reached (best {100 * min(worst.values()):.1f}% "
+                             f"at L/d = {min(worst, key=worst.get)})")
+        trend = ", ".join(f"{Ld}: {100 * worst[Ld]:.1f}%" for Ld in sorted(worst))
+        lines.append(f"- **{NAMES[scene]}** (largest |error| over its cases, by L/d: {trend}). " + "; ".join(parts) + ".")
+    return lines
+
+
+def fmt(v, spec):
+    return "-" if v is None else format(v, spec)
+
+
+def write_report(rows, orders, figs, results, out):
+    rel = lambda p: os.path.relpath(p, os.path.dirname(out))    # noqa: E731
+    L = ["# BRITTLE-DEM benchmark report: accuracy and its cost", "",
+         f"Generated by `/usr/bin/python3 benchmarks/report.py` on {datetime.date.today()} from "
+         f"`{os.path.relpath(results, ROOT)}/runs.jsonl` ({sum(r['runs'] for r in rows)} runs, "
+         f"{len(rows)} cases), measured by `benchmarks/sweep.py`.", "",
+         f"Machine: {machine()}.", "",
+         "Each case runs at two loading rates, T and 2T wave transits to the reference peak; the "
+         "rate error is linear, so the value is the extrapolation 2 v(2T) - v(T). Errors are "
+         "against LEFM (MODEL.md 5.1, 5.2); *vs exact* is against the exact quasi-static "
+         "solution of the same lattice model (MODEL.md section 6), which the dynamic runs must "
+         "reproduce. Wall time is the sum of the two runs.", ""]
+    L += ["## Figures", ""]
+    for title, f in figs:
+        L += [f"**{title}**", "", f"![{title}]({rel(f)})", ""]
+    L += ["## Reading", ""]
+    L += reading(rows)
+    L += ["", "As L/d grows the criterion as written tends to a strength about 6% above LEFM "
+          "(MODEL.md section 6: middle crack +3.7 to +4.3% at L/d = 88 and +5.0% at 176, double "
+          "edge notch +6.8 to +7.3% at 88; the boundary-layer lattice factor alpha = 0.944), so "
+          "the error against LEFM does not vanish: a fitted order describes the approach over "
+          "the measured range, and the lattice correction of the criterion (MODEL.md section 6) "
+          "is the way to 1%. The *vs exact* column is the error of the dynamic runs against the "
+          "exact solution of the same model: loading rate and time integration.", ""]
+    L += ["## Fitted convergence orders", "",
+          "|error against LEFM| ~ (L/d)^-p, least squares over the L/d of each series "
+          "(negative p: the error grows).", "", "| scene | a/L | p |", "|---|---|---|"]
+    for (scene, aL), p in sorted(orders.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0)):
+        L.append(f"| {scene} | {fmt(aL, '.4f')} | {fmt(p, '.2f')} |")
+    L += ["", "## Every case", "",
+          "| case | particles | bonds | steps | ranks | wall s | peak MB | v(T) | v(2T) | value | "
+          "LEFM | error | exact model | vs exact | kink deg |", "|" + "---|" * 15]
+    for r in sorted(rows, key=lambda r: (r["scene"], r["phi"], r["Ld"], r["aL"] or 0)):
+        L.append(f"| {r['case']} | {r['particles']} | {r['bonds']} | {r['steps']} | {r['ranks']} | "
+                 f"{r['wall_s']:.1f} | {fmt(r['peak_rss_mb'], '.0f')} | {r['value_fast']:.4f} | "
+                 f"{r['value_slow']:.4f} | {r['value']:.4f} | {r['reference']:.4f} | "
+                 f"{100 * r['error']:+.2f}% | {fmt(r['exact'], '.4f')} | "
+                 f"{'-' if r['error_vs_exact'] is None else format(100 * r['error_vs_exact'], '+.2f') + '%'} | "
+                 f"{fmt(r['kink'], '.1f')} |")
+    L += ["", "Raw runs, with the command line of each: "
+          f"[`{os.path.relpath(results, ROOT)}/runs.jsonl`]({rel(os.path.join(results, 'runs.jsonl'))}).", ""]
+    with open(out, "w") as f:
+        f.write("\n".join(L))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", default=sweep.RESULTS)
+    ap.add_argument("--out", default=os.path.join(ROOT, "REPORT.md"))
+    args = ap.parse_args()
+    results = os.path.abspath(args.results)
+    runs = sweep.load_runs(os.path.join(results, "runs.jsonl"))
+    if not runs:
+        print(f"no runs in {results}", file=sys.stderr)
+        return 1
+    rows = cases_from(runs)
+    figdir = os.path.join(results, "figures")
+    os.makedirs(figdir, exist_ok=True)
+    figs = []
+    f = os.path.join(figdir, "panels.png")
+    figure_panels(rows, f)
+    figs.append(("Sigma_max sqrt(L)/K_IC against a/L (cf. Fig. 13 of the paper)", f))
+    f = os.path.join(figdir, "convergence.png")
+    orders = figure_convergence(rows, f)
+    figs.append(("|error| against L/d", f))
+    f = os.path.join(figdir, "cost.png")
+    figure_cost(rows, f)
+    figs.append(("|error| against wall time", f))
+    f = os.path.join(figdir, "beam.png")
+    if figure_beam(rows, f):
+        figs.append(("Beam P_max/P_ref against L/d", f))
+    with open(os.path.join(results, "cases.jsonl"), "w") as fc:
+        for r in rows:
+            fc.write(json.dumps(r) + "\n")
+    write_report(rows, orders, figs, results, os.path.abspath(args.out))
+    print(f"{len(rows)} cases -> {os.path.relpath(os.path.abspath(args.out), ROOT)}, figures in "
+          f"{os.path.relpath(figdir, ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""Benchmark matrix runner (issue 5): what accuracy costs in time.
+
+Runs every benchmark scene of the examples over its L/d range, each case at
+two loading rates (T and 2T wave transits to the reference peak; the rate
+error is linear, so 2 v(2T) - v(T) is the rate-converged value), side by
+side on the cores or with MPI ranks per case. Each run is one JSON line
+written by the deck (brittle/result), extended with the peak memory; runs
+already in the results file are skipped, so an interrupted sweep resumes.
+
+    /usr/bin/python3 benchmarks/sweep.py run --preset quick          # L/d <= 22, ~10 min on 2 cores
+    /usr/bin/python3 benchmarks/sweep.py run --preset full --jobs 2  # everything (hours)
+    /usr/bin/python3 benchmarks/sweep.py run --preset full --ranks 2 --jobs 1 --only Ld=88
+    /usr/bin/python3 benchmarks/sweep.py list --preset full
+    /usr/bin/python3 benchmarks/report.py                            # REPORT.md from the results
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "benchmarks", "results", "sweep")
+AL = ["3/22", "4/22", "5/22", "6/22"]
+
+# MODEL.md section 6: exact quasi-static first-rupture values of the model
+EXACT = {
+    ("mt", 11): [1.3328, 1.1336, 0.9712, 0.8287],
+    ("mt", 22): [1.4305, 1.2057, 1.0282, 0.8751],
+    ("mt", 44): [1.4848, 1.2449, 1.0589, 0.9003],
+    ("mt", 88): [1.5139, 1.2657, 1.0750, 0.9136],
+    ("dent", 11): [1.4249, 1.2155, 1.0611, 0.9312],
+    ("dent", 22): [1.4410, 1.2326, 1.0770, 0.9454],
+    ("dent", 44): [1.4483, 1.2401, 1.0841, 0.9517],
+    ("dent", 88): [1.4514, 1.2437, 1.0874, 0.9547],
+}
+EXACT_BEAM = {22: 1.098, 44: 1.057, 88: 1.084}    # P_first / P_ref
+
+# each scene: its deck and the variables that select it
+SCENES = {
+    "mt": ("examples/tension-panel/in.panel", {"scene": "mt"}),
+    "dent": ("examples/tension-panel/in.panel", {"scene": "dent"}),
+    "beam": ("examples/beam/in.beam", {}),
+    "biaxial": ("examples/biaxial/in.biaxial", {}),
+}
+
+
+class Case:
+    """One point of the matrix; it runs at each transit count in rates."""
+
+    def __init__(self, scene, Ld, phi="0", rates=(40, 80), **params):
+        self.scene, self.Ld, self.phi, self.rates, self.params = scene, Ld, phi, rates, params
+
+    def key(self, transits=None):
+        parts = [self.scene, f"Ld{self.Ld}", f"phi{self.phi}"]
+        parts += [f"{k}{v}" for k, v in sorted(self.params.items())]
+        if transits is not None:
+            parts.append(f"T{transits:g}")
+        return "-".join(parts).replace("/", "_")
+
+    def exact(self):
+        if self.phi != "0":
+            return None
+        if self.scene in ("mt", "dent") and self.params.get("aL") in AL:
+            table = EXACT.get((self.scene, self.Ld))
+            return table[AL.index(self.params["aL"])] if table else None
+        if self.scene == "beam":
+            return EXACT_BEAM.get(self.Ld)
+        return None
+
+    def cost(self):
+        """Relative cost: particles x steps ~ (L/d)^3 x transits."""
+        size = {"mt": 3.0, "dent": 3.0, "beam": 2.2, "biaxial": 1.0}[self.scene]
+        return size * self.Ld ** 3 * sum(self.rates)
+
+
+def preset(name):
+    cases = []
+    lds = [11, 22] if name == "quick" else [11, 22, 44, 88]
+    for Ld in lds:
+        for scene in ("mt", "dent"):
+            cases += [Case(scene, Ld, aL=a) for a in AL]
+    if name == "full":
+        for Ld in (44, 88):
+            for scene in ("mt", "dent"):
+                cases += [Case(scene, Ld, phi="PI/6", aL="4/22")]
+    for Ld in ([22] if name == "quick" else [22, 44, 88]):
+        cases.append(Case("beam", Ld))
+    if name == "full":
+        cases.append(Case("biaxial", 88, alpha=60, aL=0.41))
+    return cases
+
+
+def select(cases, only):
+    """--only Ld=88 scene=beam: keep the cases matching every condition."""
+    for cond in only or []:
+        k, v = cond.split("=", 1)
+        cases = [c for c in cases if str(getattr(c, k, c.params.get(k))) == v]
+    return cases
+
+
+def load_runs(path):
+    runs = {}
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                if line.strip():
+                    r = json.loads(line)
+                    runs[r["key"]] = r
+    return runs
+
+
+def run_one(args, case, transits, workdir):
+    """Run the deck once; return its JSON result line with key, memory, command."""
+    deck_rel, fixed = SCENES[case.scene]
+    deck = os.path.join(workdir, case.scene + "." + os.path.basename(deck_rel))
+    result = os.path.join(workdir, case.key(transits) + ".json")
+    variables = dict(fixed, Ld=case.Ld, phi=case.phi, transits=transits, result=result, **case.params)
+    cmd = [args.launcher, "-in", deck, "-log", "none", "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    if args.ranks > 1:
+        mpi = ["mpirun", "-np", str(args.ranks), "--oversubscribe"]
+        if os.geteuid() == 0:
+            mpi.append("--allow-run-as-root")
+        cmd = mpi + cmd
+    # the deck's folder, for its includes; a private copy of the deck, since
+    # LAMMPS reads its input as it goes
+    proc = subprocess.Popen(cmd, cwd=os.path.join(ROOT, os.path.dirname(deck_rel)),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0 or not os.path.exists(result):
+        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{out[-3000:]}")
+    with open(result) as f:
+        line = json.loads(f.read().strip().splitlines()[-1])
+    line.update(key=case.key(transits), case=case.key(), transits=transits,
+                peak_rss_mb=round(usage.ru_maxrss / 1024.0, 1),
+                command=reproduce(cmd, deck, deck_rel, result))
+    return line
+
+
+def reproduce(cmd, deck, deck_rel, result):
+    """The command line to repeat a run from the top of the repository."""
+    out = []
+    for c in cmd:
+        if c == deck:
+            c = deck_rel
+        elif c == result:
+            c = "none"
+        elif c.startswith(ROOT):
+            c = os.path.relpath(c, ROOT)
+        out.append(c)
+    return " ".join(out)
+
+
+class Progress:
+    """Counts finished runs and estimates the time left from the cost model."""
+
+    def __init__(self, todo):
+        self.total = sum(c.cost() / sum(c.rates) * t for c, t in todo)
+        self.done, self.n, self.count, self.start = 0.0, 0, len(todo), time.time()
+        self.lock = threading.Lock()
+
+    def finished(self, case, transits, line):
+        with self.lock:
+            self.n += 1
+            self.done += case.cost() / sum(case.rates) * transits
+            elapsed = time.time() - self.start
+            eta = elapsed * (self.total - self.done) / self.done if self.done else 0.0
+            err = line.get("error")
+            err = f"{100 * err:+.2f}% vs LEFM" if isinstance(err, (int, float)) else ""
+            print(f"[{self.n}/{self.count}] {case.key(transits)}: value {line.get('value')} {err}, "
+                  f"{line.get('wall_s', 0):.0f} s, {line['peak_rss_mb']} MB | elapsed "
+                  f"{elapsed / 60:.1f} min, ETA {eta / 60:.1f} min", flush=True)
+
+
+def cmd_run(args):
+    cases = select(preset(args.preset), args.only)
+    runs_path = os.path.join(args.results, "runs.jsonl")
+    os.makedirs(args.results, exist_ok=True)
+    have = load_runs(runs_path)
+    todo = [(c, t) for c in cases for t in c.rates if c.key(t) not in have]
+    todo.sort(key=lambda j: -j[0].cost() * j[1])    # biggest first: the pool ends together
+    print(f"{len(cases)} cases, {len(todo)} runs to do ({sum(len(c.rates) for c in cases) - len(todo)} "
+          f"already in {os.path.relpath(runs_path, ROOT)}), {args.jobs} at a time x {args.ranks} rank(s)",
+          flush=True)
+    if not todo:
+        return 0
+    workdir = tempfile.mkdtemp(prefix="sweep.")
+    for scene in {c.scene for c, _ in todo}:
+        src = os.path.join(ROOT, SCENES[scene][0])
+        shutil.copy(src, os.path.join(workdir, scene + "." + os.path.basename(src)))
+    progress = Progress(todo)
+    failed = 0
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as pool, open(runs_path, "a") as out:
+        futs = {pool.submit(run_one, args, c, t, workdir): (c, t) for c, t in todo}
+        for fut in cf.as_completed(futs):
+            c, t = futs[fut]
+            try:
+                line = fut.result()
+            except RuntimeError as e:
+                failed += 1
+                print(f"FAILED {c.key(t)}: {e}", file=sys.stderr, flush=True)
+                continue
+            out.write(json.dumps(line) + "\n")
+            out.flush()
+            progress.finished(c, t, line)
+    shutil.rmtree(workdir, ignore_errors=True)
+    print(f"done in {(time.time() - progress.start) / 60:.1f} min, {failed} failed; "
+          f"results in {os.path.relpath(runs_path, ROOT)}")
+    return 1 if failed else 0
+
+
+def cmd_list(args):
+    cases = select(preset(args.preset), args.only)
+    have = load_runs(os.path.join(args.results, "runs.jsonl"))
+    for c in cases:
+        state = " ".join(f"T{t}:{'done' if c.key(t) in have else '-'}" for t in c.rates)
+        print(f"{c.key():40} exact {c.exact()}  {state}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    for name in ("run", "list"):
+        p = sub.add_parser(name)
+        p.add_argument("--preset", choices=["quick", "full"], default="quick")
+        p.add_argument("--only", nargs="*", help="conditions key=value (scene, Ld, phi, aL)")
+        p.add_argument("--results", default=RESULTS)
+    run = sub.choices["run"]
+    run.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs side by side")
+    run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
+    run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    args = ap.parse_args()
+    args.results = os.path.abspath(args.results)
+    return cmd_run(args) if args.command == "run" else cmd_list(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
