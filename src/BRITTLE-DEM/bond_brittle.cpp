@@ -100,8 +100,10 @@ void BondBrittle::compute(int eflag, int vflag)
     if (damping[type] > 0.0) {
       r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
       const double mred = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      N += 2.0 * damping[type] * std::sqrt(mred * c.kn) * r.dn_dot;
-      if (!broken) T += 2.0 * damping[type] * std::sqrt(mred * c.kt) * r.dt_dot;
+      // 2 Z sqrt(m* k) in each direction: sqrt(kt) = sqrt(kn) sqrt(kt/kn)
+      const double cn = 2.0 * damping[type] * std::sqrt(mred * c.kn);
+      N += cn * r.dn_dot;
+      if (!broken) T += cn * tangential_ratio[type] * r.dt_dot;
     }
     if (broken) {
       N = std::min(N, 0.0);    // a closed crack pushes, never pulls
@@ -142,7 +144,7 @@ BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owne
   b.k = contact_kinematics(x[j][0] - x[i][0], x[j][1] - x[i][1], b.l0, state.a0(owner, s),
                            state.theta(i), state.theta(j));
   const double h = thickness[type] > 0.0 ? thickness[type] : b.l0;
-  b.c = hex_lattice_stiffness(youngs[type], poisson[type], h);
+  b.c = {unit_stiffness[type].kn * h, unit_stiffness[type].kt * h};    // eq. 1 is linear in h
   const int flags = state.flags(owner, s);
   b.broken = flags & BrittleState::BROKEN;
   b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
@@ -157,7 +159,8 @@ BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondRe
   d.type = type;
   d.ex = k_first ? r.k.ex : -r.k.ex;
   d.ey = k_first ? r.k.ey : -r.k.ey;
-  d.angle = k_first ? r.k.angle : wrap_angle(r.k.angle + PI);
+  // the opposite direction, wrapped as wrap_angle() would (exact: Sterbenz)
+  d.angle = k_first ? r.k.angle : (r.k.angle > 0.0 ? r.k.angle + PI - 2.0 * PI : r.k.angle + PI);
   // elastic forces, the same seen from either end; a broken bond carries
   // at most its compressive contact force
   d.N = r.open ? 0.0 : r.c.kn * r.k.dn;
@@ -387,8 +390,13 @@ void BondBrittle::init_style()
                "use 'newton on off' or 'newton off' before the box is created");
 
   any_damping = 0;
-  for (int t = 1; t <= atom->nbondtypes; t++)
+  unit_stiffness.assign(atom->nbondtypes + 1, {0.0, 0.0});
+  tangential_ratio.assign(atom->nbondtypes + 1, 0.0);
+  for (int t = 1; t <= atom->nbondtypes; t++) {
     if (damping[t] > 0.0) any_damping = 1;
+    unit_stiffness[t] = hex_lattice_stiffness(youngs[t], poisson[t], 1.0);
+    tangential_ratio[t] = std::sqrt(unit_stiffness[t].kt / unit_stiffness[t].kn);
+  }
   if (any_damping && !comm->ghost_velocity)
     error->all(FLERR, "Bond style brittle with damp > 0 requires ghost velocities: "
                       "use 'comm_modify vel yes'");

@@ -109,6 +109,8 @@ class BondBrittle : public Bond {
   double *youngs, *poisson;    // E and nu per bond type
   double *thickness;           // h per type; <= 0: the bond's reference length
   double *damping;             // fraction of critical damping per type
+  std::vector<BrittleDEM::ContactStiffness> unit_stiffness;    // kn, kt at h = 1, per type
+  std::vector<double> tangential_ratio;                        // sqrt(kt / kn) per type
   int nslots;                  // state slots per atom asked for
   int any_damping;
   double max_length;           // longest reference length, for comm estimates

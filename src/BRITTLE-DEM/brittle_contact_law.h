@@ -49,6 +49,7 @@ inline double hex_lattice_young(double kn, double kt, double h)
 // Wrap an angle into (-pi, pi].
 inline double wrap_angle(double a)
 {
+  if (a > -PI && a <= PI) return a;    // the common case, as remainder() would give it
   double w = std::remainder(a, 2.0 * PI);    // in [-pi, pi]
   if (w <= -PI) w += 2.0 * PI;
   return w;

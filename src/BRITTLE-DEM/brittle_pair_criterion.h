@@ -32,22 +32,38 @@ struct PairStress {
   double nx, ny;        // the bisector n
 };
 
-// ki and kj are 60 degrees apart, kj counter-clockwise from ki. d: disk
-// diameter, h: thickness, E and nu: the material (plane stress).
-inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, double d, double h,
-                              double E, double nu)
+// The constants of a pair's disk and bond type: d the disk diameter, h the
+// thickness, E and nu the material (plane stress). Computed once per disk,
+// so the hot path has no division or square root but one.
+struct PairConstants {
+  double inv_dh;       // 1 / (d h): tractions from forces
+  double inv_nn;       // 1 / (2 sqrt3 d): strain across the line
+  double inv_tt;       // 1 / (2 d): strain along it
+  double stiffness;    // E / (1 - nu): the stress trace from the strain trace
+  double k_factor;     // sqrt(pi d / 2): K from stress
+};
+
+inline PairConstants pair_constants(double d, double h, double E, double nu)
 {
+  return {1.0 / (d * h), 1.0 / (2.0 * SQRT3 * d), 1.0 / (2.0 * d), E / (1.0 - nu),
+          std::sqrt(0.5 * PI * d)};
+}
+
+// ki and kj are 60 degrees apart, kj counter-clockwise from ki.
+inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, const PairConstants &c)
+{
+  constexpr double INV_SQRT3 = 1.0 / SQRT3;
   PairStress p;
-  p.nx = (ki.ex + kj.ex) / SQRT3;
-  p.ny = (ki.ey + kj.ey) / SQRT3;
+  p.nx = (ki.ex + kj.ex) * INV_SQRT3;
+  p.ny = (ki.ey + kj.ey) * INV_SQRT3;
   const double fn = 0.5 * (SQRT3 * ki.N + ki.T + SQRT3 * kj.N - kj.T);
   const double ft = 0.5 * (-ki.N + SQRT3 * ki.T + kj.N + SQRT3 * kj.T);
-  p.s_n = fn / (d * h);
-  p.s_t = ft / (d * h);
-  p.e_nn = (SQRT3 * ki.dn + ki.dt + SQRT3 * kj.dn - kj.dt) / (2.0 * SQRT3 * d);
-  p.e_tt = (ki.dn - SQRT3 * ki.dt + kj.dn + SQRT3 * kj.dt) / (2.0 * d);
-  const double S = E / (1.0 - nu) * (p.e_nn + p.e_tt);    // trace of the stress
-  const double A = S - 2.0 * p.s_n;                        // s_tt - s_nn
+  p.s_n = fn * c.inv_dh;
+  p.s_t = ft * c.inv_dh;
+  p.e_nn = (SQRT3 * ki.dn + ki.dt + SQRT3 * kj.dn - kj.dt) * c.inv_nn;
+  p.e_tt = (ki.dn - SQRT3 * ki.dt + kj.dn + SQRT3 * kj.dt) * c.inv_tt;
+  const double S = c.stiffness * (p.e_nn + p.e_tt);    // trace of the stress
+  const double A = S - 2.0 * p.s_n;                     // s_tt - s_nn
   // s_I is the principal stress whose axis lies within 45 degrees of n:
   // the larger one where s_nn > s_tt (A < 0), the smaller where A > 0. At
   // A = 0 both axes are 45 degrees from n: take the more tensile one, also
@@ -58,8 +74,14 @@ inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, double
   p.A = std::fabs(A) <= tie ? 0.0 : A;
   p.s_I = 0.5 * S + (p.A > 0.0 ? -radius : radius);
   p.s_II = S - p.s_I;
-  p.K_tt = p.s_I * std::sqrt(0.5 * PI * d);
+  p.K_tt = p.s_I * c.k_factor;
   return p;
+}
+
+inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, double d, double h,
+                              double E, double nu)
+{
+  return pair_stress(ki, kj, pair_constants(d, h, E, nu));
 }
 
 // The principal axis of s_I, from the bisector n towards t (|beta| <= pi/4).

@@ -173,6 +173,10 @@ void FixBrittleBreak::check(bool allow_break)
 
   state.bind(lmp);
   std::vector<Rupture> mine;
+  // the pair constants of the last disk and bond type, reused while they hold
+  PairConstants constants{};
+  double inv_kic = 0.0, cached_h = -1.0;
+  int cached_type = -1, cached_disk = -1;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
@@ -216,9 +220,16 @@ void FixBrittleBreak::check(bool allow_break)
       const bool i_first = bj.broken ||
           (!bi.broken && (bi.N > bj.N || (bi.N == bj.N && tag[bi.partner] < tag[bj.partner])));
       const BondBrittle::DiskBond &c = i_first ? bi : bj, &o = i_first ? bj : bi;
-      const PairStress p = pair_stress(sample(bi), sample(bj), 2.0 * radius[k], c.h,
-                                       bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
-      const double ratio = p.K_tt / kic[c.type];
+      if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
+        constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
+                                   bond->poisson_ratio(c.type));
+        inv_kic = 1.0 / kic[c.type];
+        cached_type = c.type;
+        cached_h = c.h;
+        cached_disk = k;
+      }
+      const PairStress p = pair_stress(sample(bi), sample(bj), constants);
+      const double ratio = p.K_tt * inv_kic;
       peratom[k][0] = std::max(peratom[k][0], ratio);
       counts[2] = std::max(counts[2], ratio);
       if (allow_break && ratio >= 1.0) {
