@@ -188,7 +188,10 @@ def cmd_run(args):
     os.makedirs(args.results, exist_ok=True)
     have = load_runs(runs_path)
     todo = [(c, t) for c in cases for t in c.rates if c.key(t) not in have]
-    todo.sort(key=lambda j: -j[0].cost() * j[1])    # biggest first: the pool ends together
+    # biggest first, so the pool ends together; or smallest first, so an
+    # interrupted sweep has whole L/d levels
+    sign = 1 if args.order == "small-first" else -1
+    todo.sort(key=lambda j: sign * j[0].cost() * j[1])
     print(f"{len(cases)} cases, {len(todo)} runs to do ({sum(len(c.rates) for c in cases) - len(todo)} "
           f"already in {os.path.relpath(runs_path, ROOT)}), {args.jobs} at a time x {args.ranks} rank(s)",
           flush=True)
@@ -238,6 +241,7 @@ def main():
     run = sub.choices["run"]
     run.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs side by side")
     run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
+    run.add_argument("--order", choices=["big-first", "small-first"], default="big-first")
     run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
     args = ap.parse_args()
     args.results = os.path.abspath(args.results)

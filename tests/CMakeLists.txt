@@ -118,6 +118,9 @@ brittle_gtest(test_example_kfield)
 target_compile_definitions(test_example_kfield PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME example_boundary_layer COMMAND test_example_kfield)
 
+brittle_gtest(test_energy_account)
+add_test(NAME energy_account COMMAND test_energy_account)
+
 # --- stability suite: ctest -L stability
 brittle_gtest(test_stability)
 target_compile_definitions(test_stability PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -43,8 +43,10 @@ int FixBrittleBoundary::setmask()
   return POST_FORCE | MIN_POST_FORCE;
 }
 
-// the held components take their velocity now, so no other command has to
-void FixBrittleBoundary::setup(int)
+// the held components take their velocity before the setup of a run, so
+// ghost atoms and the setup's damping forces see it, and no other command
+// has to set it
+void FixBrittleBoundary::init()
 {
   double **v = atom->v;
   const int *mask = atom->mask;
@@ -52,6 +54,10 @@ void FixBrittleBoundary::setup(int)
     if (mask[i] & groupbit)
       for (int c = 0; c < 2; c++)
         if (held[c]) v[i][c] = velocity[c];
+}
+
+void FixBrittleBoundary::setup(int)
+{
   hold(false);
 }
 

@@ -26,6 +26,7 @@ class FixBrittleBoundary : public Fix {
  public:
   FixBrittleBoundary(class LAMMPS *, int, char **);
   int setmask() override;
+  void init() override;
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;

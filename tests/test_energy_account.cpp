@@ -1,0 +1,97 @@
+// The energy account against exact answers: a bond stretched by held
+// disks stores exactly the work of its boundaries, a damped bond opening at
+// a constant rate dissipates exactly c v^2 t, and a spinning disc has the
+// kinetic energy of a disc.
+#include "lammps_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+constexpr double E = 1.0e4, NU = 1.0 / 7.0;
+
+std::string num(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// two unit disks one diameter apart, bonded; disk 2 pulled along x at v
+void two_disks(LammpsSession &s, double v, double damp)
+{
+  s.cmd("units lj\ndimension 2\nboundary f f p\natom_style hybrid sphere bond\nnewton on off\n"
+        "comm_modify vel yes\nregion box block -2 10 -2 2 -0.5 0.5\n"
+        "create_box 1 box bond/types 1 extra/bond/per/atom 6\n"
+        "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+        "set type 1 diameter 1.0\nset type 1 density/disc " + num(4.0 / PI) + "\n"
+        "mass * 1.0\npair_style zero 1.5\npair_coeff * *\nspecial_bonds lj 0 1 1 coul 0 1 1\n"
+        "bond_style brittle\nbond_coeff 1 " + num(E) + " " + num(NU) +
+        " damp " + num(damp) + "\n"
+        "create_bonds single/bond 1 1 2\n"
+        "group one id 1\ngroup two id 2\n"
+        "fix hold one brittle/boundary 0.0 0.0\n"
+        "fix pull two brittle/boundary " + num(v) + " 0.0\n"
+        "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.001\n"
+        "compute E all brittle/energy\n"
+        "variable ebond equal c_E[1]\nvariable damped equal c_E[4]\nvariable work equal c_E[6]\n"
+        "variable fx equal f_pull[1]\n"
+        "thermo_style custom step c_E c_E[1] c_E[4] c_E[6] f_pull[1]\nthermo 100");
+}
+
+double kn()
+{
+  return E / (std::sqrt(3.0) * (1.0 - NU));
+}
+}    // namespace
+
+TEST(EnergyAccount, BoundaryWorkOfAStretchedBondIsItsEnergy)
+{
+  LammpsSession s;
+  const double v = 0.01;
+  two_disks(s, v, 0.0);
+  s.cmd("run 1000");
+  const double stretch = v * 1000 * 0.001;
+  const double exact = 0.5 * kn() * stretch * stretch;
+  std::printf("stretched bond: work %.12g, bond energy %.12g, exact %.12g; reaction %.10g vs "
+              "-kn u = %.10g\n",
+              s.equal_variable("work"), s.equal_variable("ebond"), exact, s.equal_variable("fx"),
+              -kn() * stretch);
+  EXPECT_NEAR(s.equal_variable("work") / exact, 1.0, 1e-9);    // trapezoid rule is exact here
+  EXPECT_NEAR(s.equal_variable("ebond") / exact, 1.0, 1e-9);
+  EXPECT_NEAR(s.equal_variable("fx") / (-kn() * stretch), 1.0, 1e-9);
+}
+
+TEST(EnergyAccount, DampedBondOpeningSteadilyDissipatesCVSquaredT)
+{
+  LammpsSession s;
+  const double v = 0.01, zeta = 0.3;
+  two_disks(s, v, zeta);
+  s.cmd("run 1000");
+  const double t = 1000 * 0.001, mred = 0.5;
+  const double dissipated = 2.0 * zeta * std::sqrt(mred * kn()) * v * v * t;
+  const double stored = 0.5 * kn() * (v * t) * (v * t);
+  std::printf("damped bond: dissipated %.12g, exact %.12g; work %.12g = stored + dissipated "
+              "%.12g\n",
+              s.equal_variable("damped"), dissipated, s.equal_variable("work"),
+              stored + dissipated);
+  EXPECT_NEAR(s.equal_variable("damped") / dissipated, 1.0, 1e-9);
+  // the damping force is constant, the elastic one linear: trapezoid-exact
+  EXPECT_NEAR(s.equal_variable("work") / (stored + dissipated), 1.0, 1e-9);
+}
+
+TEST(EnergyAccount, SpinningDiscHasDiscKineticEnergy)
+{
+  LammpsSession s;
+  two_disks(s, 0.0, 0.0);
+  s.cmd("thermo_style custom step c_E\nunfix hold\nunfix pull\ndelete_bonds all bond 1 remove\n"
+        "set group one omega 0 0 3.0\nvelocity two set 0.5 -0.25 0 units box\n"
+        "variable rot equal c_E[3]\nvariable trans equal c_E[2]\nrun 0");
+  const double I = 0.5 * 1.0 * 0.25;    // m r^2 / 2
+  EXPECT_NEAR(s.equal_variable("rot"), 0.5 * I * 9.0, 1e-14);
+  EXPECT_NEAR(s.equal_variable("trans"), 0.5 * (0.25 + 0.0625), 1e-14);
+}
