@@ -211,6 +211,48 @@ def read_atoms(path):
     return {c: a[:, j] for j, c in enumerate(cols)}
 
 
+def read_bonds(path):
+    """A LAMMPS dump local of bonds (columns named in its ITEM: ENTRIES line)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = max(k for k, s in enumerate(lines) if s.startswith("ITEM: ENTRIES"))
+    cols = lines[i].split()[2:]
+    a = np.loadtxt(lines[i + 1:], ndmin=2)
+    if "id1" not in cols:    # unnamed (c_ID[n]) columns: id1 id2 dist engpot force
+        cols = ["id1", "id2", "dist", "engpot", "force"] + cols[5:]
+    return {c: a[:, j] for j, c in enumerate(cols)}
+
+
+def _crosses(p, q, a, b):
+    """Whether the segments p-q (arrays of points) and a-b (one segment) cross (strictly)."""
+    def orient(u, v, w):
+        return (v[..., 0] - u[..., 0]) * (w[..., 1] - u[..., 1]) - (v[..., 1] - u[..., 1]) * (w[..., 0] - u[..., 0])
+    a = np.broadcast_to(np.asarray(a, float), p.shape)
+    b = np.broadcast_to(np.asarray(b, float), p.shape)
+    return (orient(p, q, a) * orient(p, q, b) < 0) & (orient(a, b, p) * orient(a, b, q) < 0)
+
+
+def crack_faces(bonds, atoms, segment, kn=1.0e4, l0=1.0):
+    """The bonds across a pre-crack segment (x1 y1 x2 y2), from a bond dump
+    (id1 id2 dist engpot force) and an atom dump (id x y): the largest
+    overlap l0 - l (interpenetration), the largest tension they carry, and
+    the largest energy beyond the normal-contact energy kn dn^2/2 (that is,
+    shear energy kt dt^2/2: a broken bond has none). l0: the lattice spacing."""
+    ids = atoms["id"].astype(np.int64)
+    pos = np.zeros((ids.max() + 1, 2))
+    pos[ids, 0], pos[ids, 1] = atoms["x"], atoms["y"]
+    i1, i2 = bonds["id1"].astype(np.int64), bonds["id2"].astype(np.int64)
+    p, q = pos[i1], pos[i2]
+    across = _crosses(p, q, segment[:2], segment[2:])
+    dist, e, f = bonds["dist"][across], bonds["engpot"][across], bonds["force"][across]
+    dn = dist - l0
+    return dict(n=int(across.sum()),
+                overlap=float(max(0.0, -dn.min())) if len(dn) else 0.0,
+                n_closed=int((dn < 0).sum()),
+                tension=float(max(0.0, (-f).max())) if len(f) else 0.0,    # fforce < 0: tension
+                shear_energy=float(max(0.0, (e - 0.5 * kn * dn * dn).max())) if len(e) else 0.0)
+
+
 def picture(png, r, tips, results, atoms=None, precrack=(), title=None, window=None, dpi=110):
     """PNG: the disks (grey), the pre-crack (black), the rupture midpoints (red), the paths (blue)."""
     import matplotlib
@@ -275,6 +317,10 @@ def main(argv=None):
                     metavar=("X1", "Y1", "X2", "Y2"), help="pre-crack segment to draw")
     ap.add_argument("--window", nargs=4, type=float, metavar=("X0", "X1", "Y0", "Y1"))
     ap.add_argument("--title")
+    ap.add_argument("--faces", nargs=6, metavar=("BONDS", "ATOMS", "X1", "Y1", "X2", "Y2"),
+                    help="check the bonds across the pre-crack X1 Y1 X2 Y2: a bond dump local "
+                         "(id1 id2 dist engpot force) and an atom dump (id x y)")
+    ap.add_argument("--kn", type=float, default=1.0e4, help="normal stiffness for --faces (default 1e4)")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
 
@@ -296,6 +342,15 @@ def main(argv=None):
                         v = x.get(key)
                         f.write("variable %s%d string %s\n" % (name, i, "none" if v is None else f"{v:.3f}"))
     out = dict(ruptures=args.ruptures, n_ruptures=int(len(r["x"])), tips=res)
+    if args.faces:
+        fc = crack_faces(read_bonds(args.faces[0]), read_atoms(args.faces[1]),
+                         [float(v) for v in args.faces[2:]], args.kn)
+        out["faces"] = fc
+        if args.lammps:
+            with open(args.lammps, "a") as f:
+                f.write("variable overlap string %.6g\nvariable ftension string %.6g\n"
+                        "variable eshear string %.6g\nvariable nfaces string %d\n"
+                        % (fc["overlap"], fc["tension"], fc["shear_energy"], fc["n"]))
     if series is not None and args.load in series and len(series["step"]):
         pk, st, tm = load_peak(series, args.load)
         out.update(load_peak=pk, load_peak_step=st, load_peak_time=tm)
@@ -315,6 +370,10 @@ def main(argv=None):
                          f"{x['dir_annulus_from_axis_deg']} deg from the axis, {x['dir_annulus_from_x_deg']} deg from +x "
                          f"(first {x['radius']:g}: {x['dir_first_from_x_deg']} deg from +x)")
             print(line)
+        if "faces" in out:
+            fc = out["faces"]
+            print(f"crack faces: {fc['n']} bonds across, {fc['n_closed']} closed; largest overlap {fc['overlap']:.4g}, "
+                  f"tension {fc['tension']:.4g}, shear energy {fc['shear_energy']:.4g}")
         if "load_peak" in out:
             print(f"peak load {out['load_peak']:.6g} at step {out['load_peak_step']}")
     return 0
