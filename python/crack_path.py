@@ -21,7 +21,7 @@ Measures, per tip, from the ruptures assigned to it (the nearest tip):
   midpoints there, oriented away from the tip; given both from the crack
   axis and from the +x axis (to show a path turning towards the horizontal);
 - the path as a polyline: the tip, then the mean midpoint of each band of
-  distance from the tip (`bin` wide);
+  distance from the tip (`bin` wide), of the midpoints ahead of the tip;
 - crack length against load: after each rupture, the largest distance from
   the tip of the ruptures so far, joined on step with a load time series.
 
@@ -140,8 +140,11 @@ def direction(points, tip, axis_deg, r1, r2):
 
 
 def polyline(points, tip, bin_width=1.0):
-    """The tip, then the mean point of each band of distance from the tip."""
+    """The tip, then the mean point of each band of distance from the tip
+    (points ahead of the tip only: (p - tip).axis > 0, tip = (x, y, axis))."""
     v = points - np.asarray(tip[:2])
+    ahead = v @ _unit(tip[2]) > 0.0
+    points, v = points[ahead], v[ahead]
     dist = np.hypot(v[:, 0], v[:, 1])
     out = [list(tip[:2])]
     if len(dist) == 0:

@@ -102,3 +102,15 @@ add_test(NAME example_tension_panels COMMAND test_example_panels)
 brittle_gtest(test_example_kfield)
 target_compile_definitions(test_example_kfield PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME example_boundary_layer COMMAND test_example_kfield)
+
+# issue 4, mixed mode: the crack-path tool, the beam and the biaxial plate (Python drivers)
+if(python_found)
+  add_test(NAME crack_path_tool
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py crack_path)
+  add_test(NAME example_beam
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py beam ${LMP} ${CMAKE_SOURCE_DIR})
+  add_test(NAME example_biaxial_crack_faces
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py biaxial_faces ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(crack_path_tool example_beam example_biaxial_crack_faces PROPERTIES
+    FAIL_REGULAR_EXPRESSION "FAIL")
+endif()

@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""Tests of issue 4: the crack-path tool, the beam and the biaxial plate.
+
+    test_mixed_mode.py crack_path
+    test_mixed_mode.py beam LAUNCHER SOURCE_DIR
+    test_mixed_mode.py biaxial_faces LAUNCHER SOURCE_DIR
+
+Exits non-zero, with the reason, on failure.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+import crack_path as cp  # noqa: E402
+
+failures = []
+
+
+def check(cond, what):
+    print(("ok    " if cond else "FAIL  ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def synthetic(path, tip, axis_deg, kink_deg, n, step0=100, zig=0.3, seed=1):
+    """A zigzag path of n ruptures leaving tip at axis+kink, 0.5 d per rupture."""
+    rng = np.random.default_rng(seed)
+    th = math.radians(axis_deg + kink_deg)
+    e = np.array([math.cos(th), math.sin(th)])
+    t = np.array([-e[1], e[0]])
+    rows = []
+    for k in range(n):
+        p = np.asarray(tip) + 0.5 * (k + 1) * e + zig * (-1) ** k * t + rng.normal(0, 0.02, 2)
+        rows.append((step0 + 7 * k, 1000 + k, 2000 + k, p[0], p[1], 1.01, 1.01, 1000 + k, 3000 + k))
+    with open(path, "a") as f:
+        for r in rows:
+            f.write("%d %d %d %.10g %.10g %.10g %.10g %d %d\n" % r)
+
+
+def test_crack_path():
+    with tempfile.TemporaryDirectory() as d:
+        rup = os.path.join(d, "ruptures.txt")
+        with open(rup, "w") as f:
+            f.write("# BRITTLE-DEM ruptures: step id1 id2 xmid ymid K_tt K_tt/K_IC disk other\n")
+        # tip 1: axis +y, kink -40 deg (towards +x); tip 2: axis 210 deg, kink -70 deg
+        synthetic(rup, (10.0, 20.0), 90.0, -40.0, 30)
+        synthetic(rup, (-30.0, -10.0), 210.0, -70.0, 30, step0=105, seed=2)
+        # a rupture far from both tips, behind tip 1: must not enter the kink
+        with open(rup, "a") as f:
+            f.write("150 1 2 10.2 15.0 1.0 1.0 1 3\n")
+        ser = os.path.join(d, "series.txt")
+        with open(ser, "w") as f:
+            f.write("# test: step time P\n")
+            for s in range(0, 400, 5):
+                f.write(f"{s} {s * 0.002} {1.0 + 0.01 * s}\n")
+        r = cp.read_ruptures(rup)
+        check(len(r["x"]) == 61, f"reads 61 ruptures ({len(r['x'])})")
+        series = cp.read_series(ser)
+        res = cp.analyse(r, [(10.0, 20.0, 90.0), (-30.0, -10.0, 210.0)], radius=6.0,
+                         annulus=(3.0, 12.0), series=series)
+        k1, k2 = res[0]["kink_deg"], res[1]["kink_deg"]
+        check(abs(k1 + 40.0) < 1.0, f"kink at tip 1 = {k1} (want -40 +/- 1)")
+        check(abs(k2 + 70.0) < 1.0, f"kink at tip 2 = {k2} (want -70 +/- 1)")
+        # rupture k lies at sqrt((0.5 (k+1))^2 + 0.3^2): 11 of them within 6 d
+        check(res[0]["n_kink"] == 11, f"11 ruptures within 6 d ahead of tip 1 ({res[0]['n_kink']})")
+        check(abs(res[0]["dir_annulus_from_axis_deg"] + 40.0) < 1.5,
+              f"annulus direction at tip 1 = {res[0]['dir_annulus_from_axis_deg']} (want -40)")
+        check(abs(res[1]["dir_annulus_from_x_deg"] - (210.0 - 70.0)) < 1.5,
+              f"annulus direction from +x at tip 2 = {res[1]['dir_annulus_from_x_deg']} (want 140)")
+        poly = np.array(res[0]["polyline"])
+        check(np.allclose(poly[0], [10.0, 20.0]), "polyline starts at the tip")
+        e = np.array([math.cos(math.radians(50.0)), math.sin(math.radians(50.0))])
+        off = np.abs((poly - poly[0]) @ np.array([-e[1], e[0]]))
+        check(len(poly) > 10 and off.max() < 0.4, f"polyline follows the path ({len(poly)} points, off by <= {off.max():.2f})")
+        h = res[0]["history"]
+        check(all(np.diff(h["length"]) >= 0), "crack length never decreases")
+        check(abs(h["length"][-1] - math.hypot(15.0 * math.cos(math.radians(50)), 15.0 * math.sin(math.radians(50)))) < 0.5,
+              f"final length of tip 1 about 15 ({h['length'][-1]})")
+        # joined on step: rupture at step 107 -> series step 105, P = 2.05
+        k = h["step"].index(107)
+        check(abs(h["load"][k] - 2.05) < 1e-9, f"load joined on step ({h['load'][k]})")
+        # the command line and its LAMMPS include file
+        inc = os.path.join(d, "k.inc")
+        out = subprocess.run([sys.executable, os.path.join(HERE, "..", "python", "crack_path.py"), rup,
+                              "--tip", "10", "20", "90", "--radius", "6", "--lammps", inc, "--json",
+                              os.path.join(d, "o.json"), "--series", ser], capture_output=True, text=True)
+        check(out.returncode == 0, "command line runs")
+        txt = open(inc).read()
+        check("variable kink string -" in txt, "include file defines the kink")
+        js = json.load(open(os.path.join(d, "o.json")))
+        check(abs(js["tips"][0]["kink_deg"] - k1) < 1e-6, "JSON kink = module kink")
+        # crack faces: a synthetic bond dump across a segment
+        atoms = {"id": np.array([1, 2, 3, 4]), "x": np.array([0.0, 0.999, 5.0, 6.0]), "y": np.zeros(4)}
+        bonds = {"id1": np.array([1, 3]), "id2": np.array([2, 4]), "dist": np.array([0.999, 1.0]),
+                 "engpot": np.array([0.5e4 * 1e-6, 0.0]), "force": np.array([10.0, 0.0])}
+        fc = cp.crack_faces(bonds, atoms, [0.5, -1.0, 0.5, 1.0])
+        check(fc["n"] == 1 and abs(fc["overlap"] - 0.001) < 1e-9 and fc["tension"] == 0.0 and fc["shear_energy"] < 1e-12,
+              f"crack faces of a synthetic dump: {fc}")
+        bonds["engpot"][0] += 0.3    # shear energy: detected
+        bonds["force"][0] = -5.0     # tension: detected
+        fc = cp.crack_faces(bonds, atoms, [0.5, -1.0, 0.5, 1.0])
+        check(abs(fc["shear_energy"] - 0.3) < 1e-9 and fc["tension"] == 5.0, "shear and tension across a crack are detected")
+
+
+def lmp(launcher, deck, work, *vars_):
+    cmd = [launcher, "-in", deck, "-log", "none", "-screen", "none"]
+    for k, v in vars_:
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)}:\n{p.stdout[-3000:]}{p.stderr[-3000:]}")
+
+
+def last_json(path):
+    with open(path) as f:
+        return json.loads(f.read().strip().splitlines()[-1])
+
+
+def test_beam(launcher, src):
+    """L/d 22: the dynamic runs at two rates extrapolate to the model's own
+    quasi-static first-rupture load (static mode of the same deck), within 1%;
+    that load is within the LEFM band of the issue (+/- 12%); the crack kinks
+    towards the load (negative angle) by 20-60 degrees."""
+    deck = os.path.join(src, "examples", "beam", "in.beam")
+    tool = os.path.join(src, "python", "crack_path.py")
+    with tempfile.TemporaryDirectory() as d:
+        res = os.path.join(d, "r.jsonl")
+        for T in (80, 160):
+            lmp(launcher, deck, d, ("Ld", 22), ("transits", T), ("tool", tool), ("result", res), ("dump", "no"))
+        lmp(launcher, deck, d, ("Ld", 22), ("mode", "static"), ("result", res))
+        lines = [json.loads(x) for x in open(res).read().split("\n") if x.strip()]
+        fast, slow, static = lines
+        ext = 2 * slow["ratio_first"] - fast["ratio_first"]
+        print(f"beam L/d 22: first rupture P/P_ref {fast['ratio_first']:.4f} (80 transits), "
+              f"{slow['ratio_first']:.4f} (160), extrapolated {ext:.4f}; static {static['ratio']:.4f}; "
+              f"P_max/P_ref {slow['ratio']:.4f}; kink {slow['kink_deg']} deg")
+        check(abs(ext / static["ratio"] - 1) < 0.01, f"rate-extrapolated first-rupture load {ext:.4f} = static {static['ratio']:.4f} within 1%")
+        check(fast["ratio_first"] > slow["ratio_first"] > static["ratio"] * 0.995, "the rate error is positive and shrinks with the rate")
+        check(abs(static["ratio"] - 1) < 0.12, f"static P_first/P_ref {static['ratio']:.4f} within 12% of LEFM")
+        check(abs(static["kmax_x"] - slow["xc"]) < 2.0 and abs(static["kmax_y"] - slow["ytip"]) < 2.0,
+              "the largest K_tt is at the crack tip")
+        k = slow["kink_deg"]
+        check(isinstance(k, (int, float)) and -60.0 < k < -20.0, f"kink {k} deg: towards the load, 20-60 deg")
+
+
+def test_biaxial_faces(launcher, src):
+    """A compressed inclined crack (Sigma_x/Sigma_y = -6, alpha 60: normal stress
+    on the crack -0.75 Sigma_y): the broken bonds across it carry no tension and
+    no shear, and their overlap is of the order of the far-field strain, far
+    below that of the same plate whose broken bonds have no contact."""
+    deck = os.path.join(src, "examples", "biaxial", "in.biaxial")
+    tool = os.path.join(src, "python", "crack_path.py")
+    out = {}
+    with tempfile.TemporaryDirectory() as d:
+        for contact in ("yes", "no"):
+            res = os.path.join(d, f"r{contact}.jsonl")
+            lmp(launcher, deck, d, ("Ld", 22), ("Sratio", -6), ("contact", contact), ("tool", tool),
+                ("result", res), ("transits", 20))
+            out[contact] = last_json(res)
+    y, n = out["yes"], out["no"]
+    print(f"contact yes: overlap {y['overlap']}, tension {y['ftension']}, shear energy {y['eshear']} "
+          f"over {y['nfaces']} bonds; contact no: overlap {n['overlap']}")
+    check(y["nfaces"] > 10, "bonds across the crack found")
+    check(y["ftension"] == 0.0, "no tension across the crack")
+    check(y["eshear"] < 1e-9, "no shear across the crack")
+    check(y["overlap"] < 0.2 * n["overlap"], "contacts keep the overlap far below that without contact")
+    check(y["overlap"] < 0.01, "overlap below 1% of d")
+
+
+if __name__ == "__main__":
+    what = sys.argv[1]
+    if what == "crack_path":
+        test_crack_path()
+    elif what == "beam":
+        test_beam(sys.argv[2], sys.argv[3])
+    elif what == "biaxial_faces":
+        test_biaxial_faces(sys.argv[2], sys.argv[3])
+    else:
+        sys.exit(f"unknown test {what}")
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        sys.exit(1)
+    print("all checks passed")
