@@ -124,7 +124,7 @@ def last_json(path):
 
 
 def test_beam(launcher, src):
-    """L/d 22: the dynamic runs at two rates extrapolate to the model's own
+    """L/d 22: the dynamic runs at two rates (40 and 80 transits) extrapolate to the model's own
     quasi-static first-rupture load (static mode of the same deck), within 1%;
     that load is within the LEFM band of the issue (+/- 12%); the crack kinks
     towards the load (negative angle) by 20-60 degrees."""
@@ -132,14 +132,14 @@ def test_beam(launcher, src):
     tool = os.path.join(src, "python", "crack_path.py")
     with tempfile.TemporaryDirectory() as d:
         res = os.path.join(d, "r.jsonl")
-        for T in (80, 160):
+        for T in (40, 80):
             lmp(launcher, deck, d, ("Ld", 22), ("transits", T), ("tool", tool), ("result", res), ("dump", "no"))
         lmp(launcher, deck, d, ("Ld", 22), ("mode", "static"), ("result", res))
         lines = [json.loads(x) for x in open(res).read().split("\n") if x.strip()]
         fast, slow, static = lines
         ext = 2 * slow["ratio_first"] - fast["ratio_first"]
-        print(f"beam L/d 22: first rupture P/P_ref {fast['ratio_first']:.4f} (80 transits), "
-              f"{slow['ratio_first']:.4f} (160), extrapolated {ext:.4f}; static {static['ratio']:.4f}; "
+        print(f"beam L/d 22: first rupture P/P_ref {fast['ratio_first']:.4f} (40 transits), "
+              f"{slow['ratio_first']:.4f} (80), extrapolated {ext:.4f}; static {static['ratio']:.4f}; "
               f"P_max/P_ref {slow['ratio']:.4f}; kink {slow['kink_deg']} deg")
         check(abs(ext / static["ratio"] - 1) < 0.01, f"rate-extrapolated first-rupture load {ext:.4f} = static {static['ratio']:.4f} within 1%")
         check(fast["ratio_first"] > slow["ratio_first"] > static["ratio"] * 0.995, "the rate error is positive and shrinks with the rate")
