@@ -143,3 +143,15 @@ add_test(NAME stability_guard_non_finite_names_atom
   COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 0.3 -var inject 1)
 set_tests_properties(stability_guard_non_finite_names_atom PROPERTIES LABELS stability
   PASS_REGULAR_EXPRESSION "ERROR on proc 0: Bond brittle: unstable run at step 1: .* on 1 atom.s., IDs 5:")
+
+# issue 4, mixed mode: the crack-path tool, the beam and the biaxial plate (Python drivers)
+if(python_found)
+  add_test(NAME crack_path_tool
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py crack_path)
+  add_test(NAME example_beam
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py beam ${LMP} ${CMAKE_SOURCE_DIR})
+  add_test(NAME example_biaxial_crack_faces
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py biaxial_faces ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(crack_path_tool example_beam example_biaxial_crack_faces PROPERTIES
+    FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
