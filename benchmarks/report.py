@@ -49,21 +49,34 @@ def cases_from(runs):
         fast, slow = rs[0], rs[-1]
         two = len(rs) >= 2 and slow["transits"] == 2 * fast["transits"]
         value = 2 * slow["value"] - fast["value"] if two else slow["value"]
+        firsts = [r.get("value_first", r.get("ratio_first", 0.0) * r["reference"]) for r in (fast, slow)]
+        first = 2 * firsts[1] - firsts[0] if two else firsts[1]
         ref = slow["reference"]
         scene = slow.get("scene", key.split("-")[0])
         row = dict(case=key, scene=scene, Ld=int(slow["Ld"]), phi=float(slow.get("phi", 0)),
                    aL=slow.get("aL"), particles=slow.get("particles"), bonds=slow.get("bonds"),
                    steps=sum(r["steps"] for r in rs), ranks=slow.get("ranks", 1),
                    wall_s=sum(r["wall_s"] for r in rs),
-                   peak_rss_mb=max(r.get("peak_rss_mb", 0) for r in rs),
+                   peak_rss_mb=max((r["peak_rss_mb"] for r in rs if "peak_rss_mb" in r), default=None),
                    value_fast=fast["value"], value_slow=slow["value"], value=value,
                    extrapolated=two, reference=ref, error=value / ref - 1.0,
-                   kink=slow.get("kink_deg", slow.get("kink")),
+                   kink=slow.get("kink_deg", slow.get("kink")), first=first,
+                   complete=two or len(expected_rates(key)) == 1,
                    energy_balance=slow.get("energy_balance"), runs=len(rs))
         row["exact"] = exact_of(row)
-        row["error_vs_exact"] = None if row["exact"] is None else value / row["exact"] - 1.0
+        # the exact model gives the first-rupture load; for the panels it is the
+        # peak (unstable growth), for the beam the peak is a little higher
+        compared = first / ref if row["scene"] == "beam" else value
+        row["error_vs_exact"] = None if row["exact"] is None else compared / row["exact"] - 1.0
         rows.append(row)
     return rows
+
+
+def expected_rates(key):
+    for c in sweep.preset("full"):
+        if c.key() == key:
+            return c.rates
+    return (0, 0)
 
 
 def exact_of(row):
@@ -76,7 +89,7 @@ def exact_of(row):
                 table = sweep.EXACT.get((row["scene"], row["Ld"]))
                 return table[k] if table else None
     if row["scene"] == "beam":
-        return sweep.EXACT_BEAM.get(row["Ld"])
+        return sweep.EXACT_BEAM.get(row["Ld"])    # P_first / P_ref
     return None
 
 
@@ -154,7 +167,7 @@ def figure_convergence(rows, path):
 
 def figure_cost(rows, path):
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for scene in ("mt", "dent", "beam", "biaxial"):
+    for scene in ("mt", "dent", "beam"):    # the biaxial plate is judged by its path
         by_ld = collections.defaultdict(list)
         for r in rows:
             if r["scene"] == scene and r["phi"] == 0.0:
@@ -186,11 +199,15 @@ def figure_cost(rows, path):
 
 
 def figure_beam(rows, path):
-    pts = sorted((r["Ld"], r["value"]) for r in rows if r["scene"] == "beam" and r["phi"] == 0.0)
+    pts = sorted((r["Ld"], r["value"] / r["reference"]) for r in rows
+                 if r["scene"] == "beam" and r["phi"] == 0.0)
+    firsts = sorted((r["Ld"], r["first"] / r["reference"]) for r in rows
+                    if r["scene"] == "beam" and r["phi"] == 0.0)
     if not pts:
         return False
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.plot(*zip(*pts), "o-", label="BRITTLE-DEM (rate-extrapolated)")
+    ax.plot(*zip(*pts), "o-", label="BRITTLE-DEM, peak (rate-extrapolated)")
+    ax.plot(*zip(*firsts), "o:", label="BRITTLE-DEM, first rupture")
     ex = sorted(sweep.EXACT_BEAM.items())
     ax.plot(*zip(*ex), "s--", mfc="none", label="exact model, first rupture (MODEL 6)")
     ax.plot([22, 44, 88], [0.90, 0.95, 0.98], "^:", label="paper")
@@ -287,7 +304,7 @@ def write_report(rows, every, orders, figs, results, out):
                  f"{r['value_slow']:.4f} | {r['value']:.4f} | {r['reference']:.4f} | "
                  f"{100 * r['error']:+.2f}% | {fmt(r['exact'], '.4f')} | "
                  f"{'-' if r['error_vs_exact'] is None else format(100 * r['error_vs_exact'], '+.2f') + '%'} | "
-                 f"{fmt(r['kink'], '.1f')} |" + ("" if r["extrapolated"] else " (one rate only: not extrapolated, left out of the figures)"))
+                 f"{fmt(r['kink'], '.1f')} |" + ("" if r["complete"] else " (one rate only: not extrapolated, left out of the figures)"))
     L += ["", "Raw runs, with the command line of each: "
           f"[`{os.path.relpath(results, ROOT)}/runs.jsonl`]({rel(os.path.join(results, 'runs.jsonl'))}).", ""]
     with open(out, "w") as f:
@@ -305,7 +322,7 @@ def main():
         print(f"no runs in {results}", file=sys.stderr)
         return 1
     every = cases_from(runs)
-    rows = [r for r in every if r["extrapolated"]]    # both rates: a rate-converged value
+    rows = [r for r in every if r["complete"]]    # every rate the case asks for has run
     figdir = os.path.join(results, "figures")
     os.makedirs(figdir, exist_ok=True)
     figs = []

@@ -12,6 +12,7 @@ already in the results file are skipped, so an interrupted sweep resumes.
     /usr/bin/python3 benchmarks/sweep.py run --preset full --jobs 2  # everything (hours)
     /usr/bin/python3 benchmarks/sweep.py run --preset full --ranks 2 --jobs 1 --only Ld=88
     /usr/bin/python3 benchmarks/sweep.py list --preset full
+    /usr/bin/python3 benchmarks/sweep.py import benchmarks/results/mixed_mode.runs.jsonl
     /usr/bin/python3 benchmarks/report.py                            # REPORT.md from the results
 """
 import argparse
@@ -90,10 +91,13 @@ def preset(name):
         for Ld in (44, 88):
             for scene in ("mt", "dent"):
                 cases += [Case(scene, Ld, phi="PI/6", aL="4/22")]
+    # the beam rings under its point load: its decks damp the lowest mode and
+    # load over 80 and 160 transits (examples/beam/README.md); the biaxial
+    # plate is a path, read at one rate
     for Ld in ([22] if name == "quick" else [22, 44, 88]):
-        cases.append(Case("beam", Ld))
+        cases.append(Case("beam", Ld, rates=(80, 160)))
     if name == "full":
-        cases.append(Case("biaxial", 88, alpha=60, aL=0.41))
+        cases.append(Case("biaxial", 88, rates=(40,), alpha=60, aL=0.41))
     return cases
 
 
@@ -122,6 +126,10 @@ def run_one(args, case, transits, workdir):
     deck = os.path.join(workdir, case.scene + "." + os.path.basename(deck_rel))
     result = os.path.join(workdir, case.key(transits) + ".json")
     variables = dict(fixed, Ld=case.Ld, phi=case.phi, transits=transits, result=result, **case.params)
+    if case.scene in ("beam", "biaxial"):    # their files, private to the run
+        stem = os.path.join(workdir, case.key(transits))
+        variables.update(ruptures=stem + ".ruptures", series=stem + ".series", dump="no",
+                         kinkfile=stem + ".kink", pathfile=stem + ".path.json")
     cmd = [args.launcher, "-in", deck, "-log", "none", "-screen", "none"]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
@@ -155,6 +163,8 @@ def reproduce(cmd, deck, deck_rel, result):
             c = deck_rel
         elif c == result:
             c = "none"
+        elif c.startswith(os.path.dirname(result) + os.sep):    # a private output file
+            c = os.path.basename(c)
         elif c.startswith(ROOT):
             c = os.path.relpath(c, ROOT)
         out.append(c)
@@ -222,6 +232,34 @@ def cmd_run(args):
     return 1 if failed else 0
 
 
+def cmd_import(args):
+    """Take deck result lines run by another driver (e.g. benchmarks/mixed_mode.py)
+    into the results, for the preset's cases they match; each keeps its source."""
+    runs_path = os.path.join(args.results, "runs.jsonl")
+    have = load_runs(runs_path)
+    by_key = {}
+    for c in preset("full"):
+        for t in c.rates:
+            by_key[c.key(t)] = c
+    added = 0
+    with open(args.file) as f, open(runs_path, "a") as out:
+        for line in f:
+            r = json.loads(line)
+            if r.get("ranks", 1) != 1 or r.get("contact", "yes") != "yes":
+                continue
+            phi = "0" if abs(float(r.get("phi", 0))) < 1e-9 else "PI/6"
+            params = {k: r[k] for k in ("aL", "alpha") if r["scene"] == "biaxial" and k in r}
+            key = Case(r["scene"], int(r["Ld"]), phi=phi, **params).key(float(r["transits"]))
+            if key not in by_key or key in have:
+                continue
+            r.update(key=key, case=by_key[key].key(), transits=float(r["transits"]),
+                     source=os.path.relpath(os.path.abspath(args.file), ROOT))
+            out.write(json.dumps(r) + "\n")
+            have[key] = r
+            added += 1
+    print(f"{added} runs taken from {args.file}")
+
+
 def cmd_list(args):
     cases = select(preset(args.preset), args.only)
     have = load_runs(os.path.join(args.results, "runs.jsonl"))
@@ -238,6 +276,9 @@ def main():
         p.add_argument("--preset", choices=["quick", "full"], default="quick")
         p.add_argument("--only", nargs="*", help="conditions key=value (scene, Ld, phi, aL)")
         p.add_argument("--results", default=RESULTS)
+    imp = sub.add_parser("import", help="take result lines of another driver")
+    imp.add_argument("file")
+    imp.add_argument("--results", default=RESULTS)
     run = sub.choices["run"]
     run.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs side by side")
     run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
@@ -245,7 +286,7 @@ def main():
     run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
     args = ap.parse_args()
     args.results = os.path.abspath(args.results)
-    return cmd_run(args) if args.command == "run" else cmd_list(args)
+    return {"run": cmd_run, "list": cmd_list, "import": cmd_import}[args.command](args)
 
 
 if __name__ == "__main__":
