@@ -22,6 +22,7 @@ import matplotlib.pyplot as plt    # noqa: E402
 import numpy as np                 # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import references    # noqa: E402
 import sweep    # noqa: E402
 
 ROOT = sweep.ROOT
@@ -31,11 +32,16 @@ NAMES = {"mt": "middle crack", "dent": "double edge notch", "beam": "pre-cracked
 
 
 def lefm(scene, x):
-    """MODEL.md 5.1: Sigma_max sqrt(L)/K_IC for a/L = x."""
-    if scene == "mt":
-        return math.sqrt(math.cos(math.pi * x)) / (math.sqrt(math.pi * x) * (1 - 0.1 * x ** 2 + 0.96 * x ** 4))
-    return math.sqrt(1 - 2 * x) / (math.sqrt(math.pi * x) * (1.122 - 1.122 * x - 0.82 * x ** 2
-                                                            + 3.768 * x ** 3 - 3.04 * x ** 4))
+    return references.lefm_panel(scene, x)
+
+
+def rows_by_ld(rows, scene):
+    """The scene's cases on the unrotated lattice, by L/d."""
+    by_ld = collections.defaultdict(list)
+    for r in rows:
+        if r["scene"] == scene and r["phi"] == 0.0:
+            by_ld[r["Ld"]].append(r)
+    return by_ld
 
 
 def cases_from(runs):
@@ -168,10 +174,7 @@ def figure_convergence(rows, path):
 def figure_cost(rows, path):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for scene in ("mt", "dent", "beam"):    # the biaxial plate is judged by its path
-        by_ld = collections.defaultdict(list)
-        for r in rows:
-            if r["scene"] == scene and r["phi"] == 0.0:
-                by_ld[r["Ld"]].append(r)
+        by_ld = rows_by_ld(rows, scene)
         if not by_ld:
             continue
         pts = []
@@ -229,10 +232,7 @@ def reading(rows):
     """Which L/d reaches 5, 2 and 1% against LEFM, and at what cost."""
     lines = []
     for scene in ("mt", "dent", "beam"):
-        by_ld = collections.defaultdict(list)
-        for r in rows:
-            if r["scene"] == scene and r["phi"] == 0.0:
-                by_ld[r["Ld"]].append(r)
+        by_ld = rows_by_ld(rows, scene)
         if not by_ld:
             continue
         worst = {Ld: max(abs(r["error"]) for r in rs) for Ld, rs in by_ld.items()}

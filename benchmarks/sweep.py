@@ -28,20 +28,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "sweep")
-AL = ["3/22", "4/22", "5/22", "6/22"]
-
-# MODEL.md section 6: exact quasi-static first-rupture values of the model
-EXACT = {
-    ("mt", 11): [1.3328, 1.1336, 0.9712, 0.8287],
-    ("mt", 22): [1.4305, 1.2057, 1.0282, 0.8751],
-    ("mt", 44): [1.4848, 1.2449, 1.0589, 0.9003],
-    ("mt", 88): [1.5139, 1.2657, 1.0750, 0.9136],
-    ("dent", 11): [1.4249, 1.2155, 1.0611, 0.9312],
-    ("dent", 22): [1.4410, 1.2326, 1.0770, 0.9454],
-    ("dent", 44): [1.4483, 1.2401, 1.0841, 0.9517],
-    ("dent", 88): [1.4514, 1.2437, 1.0874, 0.9547],
-}
-EXACT_BEAM = {22: 1.098, 44: 1.057, 88: 1.084}    # P_first / P_ref
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from references import AL, EXACT, EXACT_BEAM    # noqa: E402
 
 # each scene: its deck and the variables that select it
 SCENES = {
