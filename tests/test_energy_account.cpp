@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -64,6 +65,17 @@ TEST(EnergyAccount, BoundaryWorkOfAStretchedBondIsItsEnergy)
   EXPECT_NEAR(s.equal_variable("work") / exact, 1.0, 1e-9);    // trapezoid rule is exact here
   EXPECT_NEAR(s.equal_variable("ebond") / exact, 1.0, 1e-9);
   EXPECT_NEAR(s.equal_variable("fx") / (-kn() * stretch), 1.0, 1e-9);
+
+  // the work continues across a restart, in the fix of the same ID
+  const double work = s.equal_variable("work");
+  s.cmd("write_restart boundary_test.restart\nclear\nread_restart boundary_test.restart\n"
+        "fix hold one brittle/boundary 0.0 0.0\nfix pull two brittle/boundary " + num(v) +
+        " 0.0\nfix nve all nve/sphere disc\nfix 2d all enforce2d\ncompute E all brittle/energy\n"
+        "variable work equal c_E[6]\nthermo_style custom step c_E[6]\nrun 0");
+  std::remove("boundary_test.restart");
+  EXPECT_EQ(s.equal_variable("work"), work);
+  s.cmd("run 1000");
+  EXPECT_NEAR(s.equal_variable("work") / (4.0 * exact), 1.0, 1e-9);    // twice the stretch
 }
 
 TEST(EnergyAccount, DampedBondOpeningSteadilyDissipatesCVSquaredT)
