@@ -120,6 +120,18 @@ def kink(points, tip, axis_deg, radius):
     return signed_angle(ax, m), int(sel.sum())
 
 
+def kink_of_unit_vectors(points, tip, axis_deg, radius):
+    """The same, from the mean of the unit vectors tip -> points (the circular
+    mean of their directions), which weighs near and far ruptures alike."""
+    ax = _unit(axis_deg)
+    v = points - np.asarray(tip[:2])
+    dist = np.hypot(v[:, 0], v[:, 1])
+    sel = (dist <= radius) & (v @ ax > 0.0) & (dist > 0.0)
+    if not np.any(sel):
+        return None
+    return signed_angle(ax, (v[sel] / dist[sel, None]).mean(axis=0))
+
+
 def direction(points, tip, axis_deg, r1, r2):
     """Principal direction of the points with r1 < |p - tip| <= r2, oriented away from the tip.
 
@@ -178,8 +190,10 @@ def analyse(r, tips, radius, annulus=None, bin_width=1.0, series=None, load="P")
         mine = near == i
         p = pts[mine]
         k, n = kink(p, t, t[2], radius)
+        ku = kink_of_unit_vectors(p, t, t[2], radius)
         res = dict(tip=[float(t[0]), float(t[1])], axis_deg=float(t[2]), radius=float(radius),
-                   kink_deg=None if k is None else round(k, 3), n_kink=n, n_ruptures=int(mine.sum()))
+                   kink_deg=None if k is None else round(k, 3), n_kink=n, n_ruptures=int(mine.sum()),
+                   kink_unit_mean_deg=None if ku is None else round(ku, 3))
         if annulus:
             a_ax, a_x, na = direction(p, t, t[2], annulus[0], annulus[1])
             # the same principal-axis measure over the first radius, for comparison

@@ -68,6 +68,17 @@ def test_crack_path():
         k1, k2 = res[0]["kink_deg"], res[1]["kink_deg"]
         check(abs(k1 + 40.0) < 1.0, f"kink at tip 1 = {k1} (want -40 +/- 1)")
         check(abs(k2 + 70.0) < 1.0, f"kink at tip 2 = {k2} (want -70 +/- 1)")
+        check(res[0]["kink_unit_mean_deg"] is not None, "the circular-mean kink is reported")
+        # an L-shaped path: 4 ruptures straight ahead, then 4 at 90 deg, 4 d away:
+        # the mean vector and the mean of unit vectors weigh them differently
+        lp = np.array([[0.0, 1.0], [0.0, 2.0], [0.0, 3.0], [0.0, 4.0],
+                       [1.0, 4.0], [2.0, 4.0], [3.0, 4.0], [4.0, 4.0]])
+        kv, _ = cp.kink(lp, (0.0, 0.0), 90.0, 10.0)
+        ku = cp.kink_of_unit_vectors(lp, (0.0, 0.0), 90.0, 10.0)
+        mv = lp.mean(axis=0)
+        mu = (lp / np.hypot(lp[:, 0], lp[:, 1])[:, None]).mean(axis=0)
+        check(abs(kv + math.degrees(math.atan2(mv[0], mv[1]))) < 1e-9, f"mean-vector kink {kv}")
+        check(abs(ku + math.degrees(math.atan2(mu[0], mu[1]))) < 1e-9, f"unit-mean kink {ku}")
         # rupture k lies at sqrt((0.5 (k+1))^2 + 0.3^2): 11 of them within 6 d
         check(res[0]["n_kink"] == 11, f"11 ruptures within 6 d ahead of tip 1 ({res[0]['n_kink']})")
         check(abs(res[0]["dir_annulus_from_axis_deg"] + 40.0) < 1.5,
