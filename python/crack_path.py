@@ -218,23 +218,24 @@ def load_peak(series, load="P"):
     return float(series[load][i]), int(series["step"][i]), float(series["time"][i]) if "time" in series else None
 
 
-def read_atoms(path):
-    """x, y (and the remaining columns) of a LAMMPS text dump (write_dump ... custom id x y ...)."""
+def _read_dump_section(path, item):
+    """The last section of a LAMMPS text dump whose header starts with item,
+    as (column names, rows)."""
     with open(path) as f:
         lines = f.read().splitlines()
-    i = max(k for k, s in enumerate(lines) if s.startswith("ITEM: ATOMS"))
-    cols = lines[i].split()[2:]
-    a = np.loadtxt(lines[i + 1:], ndmin=2)
+    i = max(k for k, s in enumerate(lines) if s.startswith(item))
+    return lines[i].split()[2:], np.loadtxt(lines[i + 1:], ndmin=2)
+
+
+def read_atoms(path):
+    """x, y (and the remaining columns) of a LAMMPS text dump (write_dump ... custom id x y ...)."""
+    cols, a = _read_dump_section(path, "ITEM: ATOMS")
     return {c: a[:, j] for j, c in enumerate(cols)}
 
 
 def read_bonds(path):
     """A LAMMPS dump local of bonds (columns named in its ITEM: ENTRIES line)."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = max(k for k, s in enumerate(lines) if s.startswith("ITEM: ENTRIES"))
-    cols = lines[i].split()[2:]
-    a = np.loadtxt(lines[i + 1:], ndmin=2)
+    cols, a = _read_dump_section(path, "ITEM: ENTRIES")
     if "id1" not in cols:    # unnamed (c_ID[n]) columns: id1 id2 dist engpot force
         cols = ["id1", "id2", "dist", "engpot", "force"] + cols[5:]
     return {c: a[:, j] for j, c in enumerate(cols)}
