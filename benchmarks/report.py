@@ -245,7 +245,10 @@ def reading(rows):
             else:
                 parts.append(f"{100 * tol:.0f}%: not reached (best {100 * min(worst.values()):.1f}% "
                              f"at L/d = {min(worst, key=worst.get)})")
-        trend = ", ".join(f"{Ld}: {100 * worst[Ld]:.1f}%" for Ld in sorted(worst))
+        full = max(len(rs) for rs in by_ld.values())
+        trend = ", ".join(f"{Ld}: {100 * worst[Ld]:.1f}%" +
+                          (f" ({len(by_ld[Ld])} of {full} cases)" if len(by_ld[Ld]) < full else "")
+                          for Ld in sorted(worst))
         vs = {Ld: max(abs(r["error_vs_exact"]) for r in rs if r["error_vs_exact"] is not None)
               for Ld, rs in by_ld.items() if any(r["error_vs_exact"] is not None for r in rs)}
         exact = ("; against the exact model at most " +
