@@ -114,3 +114,19 @@ TEST(ContactLaw, WrapAngleRange)
   }
   EXPECT_DOUBLE_EQ(wrap_angle(-PI), PI);
 }
+
+// a bond that breaks loses all its energy in tension; in compression the
+// broken bond keeps kn dn^2 / 2 as contact energy, so it loses the shear part
+TEST(ContactLaw, RuptureReleaseIsTheEnergyTheBrokenBondNoLongerHolds)
+{
+  const double kn = 3.0, kt = 1.5;
+  for (double dn : {0.02, -0.02})
+    for (double dt : {0.01, -0.03}) {
+      ContactKinematics k{};
+      k.dn = dn;
+      k.dt = dt;
+      const double before = contact_energy(k, kn, kt);
+      const double after = dn < 0.0 ? 0.5 * kn * dn * dn : 0.0;
+      EXPECT_NEAR(rupture_release(kn * dn, kt * dt, dn, dt), before - after, 1e-16);
+    }
+}

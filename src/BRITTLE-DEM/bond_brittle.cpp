@@ -143,8 +143,7 @@ BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owne
   b.l0 = state.l0(owner, s);
   b.k = contact_kinematics(x[j][0] - x[i][0], x[j][1] - x[i][1], b.l0, state.a0(owner, s),
                            state.theta(i), state.theta(j));
-  const double h = thickness[type] > 0.0 ? thickness[type] : b.l0;
-  b.c = {unit_stiffness[type].kn * h, unit_stiffness[type].kt * h};    // eq. 1 is linear in h
+  b.c = bond_stiffness(type, b.l0);
   const int flags = state.flags(owner, s);
   b.broken = flags & BrittleState::BROKEN;
   b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
@@ -167,7 +166,7 @@ BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondRe
   d.T = r.broken ? 0.0 : r.c.kt * r.k.dt;
   d.dn = r.k.dn;
   d.dt = r.k.dt;
-  d.h = thickness[type] > 0.0 ? thickness[type] : r.l0;
+  d.h = bond_thickness(type, r.l0);
   d.broken = r.broken;
   return d;
 }
@@ -296,6 +295,15 @@ void BondBrittle::allocate()
   memory->create(damping, n + 1, "bond:damping");
   memory->create(setflag, n + 1, "bond:setflag");
   for (int t = 1; t <= n; t++) setflag[t] = 0;
+  unit_stiffness.assign(n + 1, {0.0, 0.0});
+  tangential_ratio.assign(n + 1, 0.0);
+}
+
+// the per-type constants that follow from E and nu
+void BondBrittle::derive_type_constants(int t)
+{
+  unit_stiffness[t] = hex_lattice_stiffness(youngs[t], poisson[t], 1.0);
+  tangential_ratio[t] = std::sqrt(unit_stiffness[t].kt / unit_stiffness[t].kn);
 }
 
 /* ----------------------------------------------------------------------
@@ -369,6 +377,7 @@ void BondBrittle::coeff(int narg, char **arg)
     youngs[t] = E;
     poisson[t] = nu;
     thickness[t] = h;
+    derive_type_constants(t);
     damping[t] = zeta;
     setflag[t] = 1;
   }
@@ -390,13 +399,8 @@ void BondBrittle::init_style()
                "use 'newton on off' or 'newton off' before the box is created");
 
   any_damping = 0;
-  unit_stiffness.assign(atom->nbondtypes + 1, {0.0, 0.0});
-  tangential_ratio.assign(atom->nbondtypes + 1, 0.0);
-  for (int t = 1; t <= atom->nbondtypes; t++) {
+  for (int t = 1; t <= atom->nbondtypes; t++)
     if (damping[t] > 0.0) any_damping = 1;
-    unit_stiffness[t] = hex_lattice_stiffness(youngs[t], poisson[t], 1.0);
-    tangential_ratio[t] = std::sqrt(unit_stiffness[t].kt / unit_stiffness[t].kn);
-  }
   if (any_damping && !comm->ghost_velocity)
     error->all(FLERR, "Bond style brittle with damp > 0 requires ghost velocities: "
                       "use 'comm_modify vel yes'");
@@ -448,7 +452,10 @@ void BondBrittle::read_restart(FILE *fp)
   MPI_Bcast(&poisson[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&damping[1], n, MPI_DOUBLE, 0, world);
-  for (int t = 1; t <= n; t++) setflag[t] = 1;
+  for (int t = 1; t <= n; t++) {
+    setflag[t] = 1;
+    derive_type_constants(t);
+  }
 }
 
 // the slot count must match the stored per-atom state when it is re-created
@@ -542,14 +549,11 @@ void BondBrittle::drop_open_cracks()
    crack pushes with kn
 ------------------------------------------------------------------------- */
 
-double BondBrittle::bond_length0(int k, int m)
+// the length of bond m of atom k before it has a reference state, by
+// minimum image, since before the first run there are no ghost atoms
+double BondBrittle::present_length(int k, int m)
 {
-  const tagint p = atom->bond_atom[k][m];
-  const int s = state.find(k, p);
-  if (s >= 0) return state.l0(k, s);
-  // no reference state yet: the present length, by minimum image, since
-  // before the first run there are no ghost atoms
-  const int idx = atom->map(p);
+  const int idx = atom->map(atom->bond_atom[k][m]);
   if (idx < 0) return 2.0 * atom->radius[k];
   double dx = atom->x[idx][0] - atom->x[k][0], dy = atom->x[idx][1] - atom->x[k][1], dz = 0.0;
   domain->minimum_image(dx, dy, dz);
@@ -570,10 +574,9 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
     for (int m = 0; m < atom->num_bond[k]; m++) {
       const int type = atom->bond_type[k][m];
       if (type <= 0) continue;
-      const double l0 = bond_length0(k, m);
-      const double h = thickness[type] > 0.0 ? thickness[type] : l0;
-      const ContactStiffness c = hex_lattice_stiffness(youngs[type], poisson[type], h);
       const int s = state.find(k, atom->bond_atom[k][m]);
+      const double l0 = s >= 0 ? state.l0(k, s) : present_length(k, m);
+      const ContactStiffness c = bond_stiffness(type, l0);
       const bool broken = s >= 0 && (state.flags(k, s) & BrittleState::BROKEN);
       if (broken && (state.flags(k, s) & BrittleState::NO_CONTACT)) continue;
       w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, atom->rmass[k], atom->radius[k]);

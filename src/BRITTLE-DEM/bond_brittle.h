@@ -131,7 +131,19 @@ class BondBrittle : public Bond {
   void collect_stale_slots();
   void tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,
              double dely);
-  double bond_length0(int k, int m);
+  double present_length(int k, int m);
+  void derive_type_constants(int t);
+  // thickness of a bond of this type and reference length: h, or l0 if unset
+  double bond_thickness(int type, double l0) const
+  {
+    return thickness[type] > 0.0 ? thickness[type] : l0;
+  }
+  // eq. 1, which is linear in h
+  BrittleDEM::ContactStiffness bond_stiffness(int type, double l0) const
+  {
+    const double h = bond_thickness(type, l0);
+    return {unit_stiffness[type].kn * h, unit_stiffness[type].kt * h};
+  }
 };
 
 }    // namespace LAMMPS_NS

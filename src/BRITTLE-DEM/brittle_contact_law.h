@@ -113,6 +113,14 @@ inline double contact_energy(const ContactKinematics &k, double kn, double kt)
   return 0.5 * (kn * k.dn * k.dn + kt * k.dt * k.dt);
 }
 
+// Elastic energy a bond loses when it breaks, from its elastic forces N =
+// kn dn and T = kt dt: all of it in tension, the shear part in compression,
+// where the broken bond keeps its contact energy kn dn^2 / 2.
+inline double rupture_release(double N, double T, double dn, double dt)
+{
+  return 0.5 * T * dt + (dn > 0.0 ? 0.5 * N * dn : 0.0);
+}
+
 }    // namespace BrittleDEM
 
 #endif

@@ -234,8 +234,7 @@ void FixBrittleBreak::check(bool allow_break)
       counts[2] = std::max(counts[2], ratio);
       if (allow_break && ratio >= 1.0) {
         const tagint ta = tag[k], tb = tag[c.partner];
-        // a broken bond keeps only its compressive contact energy
-        const double released = 0.5 * c.T * c.dt + (c.dn > 0.0 ? 0.5 * c.N * c.dn : 0.0);
+        const double released = rupture_release(c.N, c.T, c.dn, c.dt);
         mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
                         0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
                         tag[k], tag[o.partner], released});

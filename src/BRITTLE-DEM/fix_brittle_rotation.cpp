@@ -17,7 +17,8 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-FixBrittleRotation::FixBrittleRotation(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+FixBrittleRotation::FixBrittleRotation(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), bond(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
   if (!atom->omega_flag) error->all(FLERR, "Fix {} requires atom attribute omega", style);
@@ -32,6 +33,7 @@ int FixBrittleRotation::setmask()
 void FixBrittleRotation::init()
 {
   if (!state.bind(lmp)) error->all(FLERR, "Fix {} needs the per-atom state of bond brittle", style);
+  bond = dynamic_cast<BondBrittle *>(force->bond);
 }
 
 void FixBrittleRotation::setup_pre_neighbor()
@@ -46,13 +48,11 @@ void FixBrittleRotation::min_pre_neighbor()
 
 void FixBrittleRotation::pre_neighbor()
 {
-  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
   if (bond) bond->drop_open_cracks();
 }
 
 void FixBrittleRotation::setup(int)
 {
-  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
   if (bond) bond->report_timestep();
 }
 

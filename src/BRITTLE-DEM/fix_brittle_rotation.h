@@ -44,6 +44,7 @@ class FixBrittleRotation : public Fix {
 
  private:
   BrittleState state;
+  class BondBrittle *bond;    // the bond style, set at init
   void send_theta_to_ghosts();
   void stop_if_not_finite(int nbad, const tagint *bad);
 };
