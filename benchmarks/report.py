@@ -31,10 +31,6 @@ NAMES = {"mt": "middle crack", "dent": "double edge notch", "beam": "pre-cracked
          "biaxial": "biaxial plate"}
 
 
-def lefm(scene, x):
-    return references.lefm_panel(scene, x)
-
-
 def rows_by_ld(rows, scene):
     """The scene's cases on the unrotated lattice, by L/d."""
     by_ld = collections.defaultdict(list)
@@ -58,6 +54,7 @@ def cases_from(runs):
         firsts = [r.get("value_first", r.get("ratio_first", 0.0) * r["reference"]) for r in (fast, slow)]
         first = 2 * firsts[1] - firsts[0] if two else firsts[1]
         ref = slow["reference"]
+        case = CASES.get(key)
         scene = slow.get("scene", key.split("-")[0])
         row = dict(case=key, scene=scene, Ld=int(slow["Ld"]), phi=float(slow.get("phi", 0)),
                    aL=slow.get("aL"), particles=slow.get("particles"), bonds=slow.get("bonds"),
@@ -67,9 +64,9 @@ def cases_from(runs):
                    value_fast=fast["value"], value_slow=slow["value"], value=value,
                    extrapolated=two, reference=ref, error=value / ref - 1.0,
                    kink=slow.get("kink_deg", slow.get("kink")), first=first,
-                   complete=two or len(expected_rates(key)) == 1,
+                   complete=two or (case is not None and len(case.rates) == 1),
                    energy_balance=slow.get("energy_balance"), runs=len(rs))
-        row["exact"] = exact_of(row)
+        row["exact"] = case.exact() if case else None
         # the exact model gives the first-rupture load; for the panels it is the
         # peak (unstable growth), for the beam the peak is a little higher
         compared = first / ref if row["scene"] == "beam" else value
@@ -78,25 +75,8 @@ def cases_from(runs):
     return rows
 
 
-def expected_rates(key):
-    for c in sweep.preset("full"):
-        if c.key() == key:
-            return c.rates
-    return (0, 0)
-
-
-def exact_of(row):
-    if row["phi"] != 0.0:
-        return None
-    if row["scene"] in PANELS and row["aL"] is not None:
-        for k, a in enumerate(sweep.AL):
-            num, den = map(float, a.split("/"))
-            if abs(num / den - row["aL"]) < 1e-5:
-                table = sweep.EXACT.get((row["scene"], row["Ld"]))
-                return table[k] if table else None
-    if row["scene"] == "beam":
-        return sweep.EXACT_BEAM.get(row["Ld"])    # P_first / P_ref
-    return None
+# the preset's cases by key: their rates and exact-model values
+CASES = {c.key(): c for c in sweep.preset("full")}
 
 
 def fit_order(lds, errs):
@@ -125,7 +105,7 @@ def figure_panels(rows, path):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
     xs = np.linspace(0.12, 0.29, 60)
     for ax, scene in zip(axes, PANELS):
-        ax.plot(xs, [lefm(scene, x) for x in xs], "k-", lw=1.5, label="LEFM (MODEL 5.1)")
+        ax.plot(xs, [references.lefm_panel(scene, x) for x in xs], "k-", lw=1.5, label="LEFM (MODEL 5.1)")
         for Ld in sorted({r["Ld"] for r in rows if r["scene"] == scene}):
             pts = sorted((r["aL"], r["value"]) for r in rows
                          if r["scene"] == scene and r["Ld"] == Ld and r["phi"] == 0.0)
