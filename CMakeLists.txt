@@ -49,7 +49,8 @@ set(WARNINGS -Wall -Wextra)
 add_library(brittledem SHARED
   ${PKG_SOURCES}
   src/host/brittle_register.cpp
-  src/host/post_create_hook.cpp)
+  src/host/post_create_hook.cpp
+  src/host/brittle_pure_c.cpp)
 target_include_directories(brittledem PUBLIC ${PKG_DIR} ${CMAKE_SOURCE_DIR}/src/host ${GEN_DIR})
 # Debian's headers first, the completed ones after them
 target_include_directories(brittledem SYSTEM PUBLIC /usr/include/lammps ${LAMMPS_HEADERS_DIR}/src)

@@ -34,4 +34,4 @@ apt-get update -q
 apt-get install -y -q --no-install-recommends \
   lammps liblammps-dev python3-lammps libopenmpi-dev openmpi-bin \
   libeigen3-dev cmake g++ make pkg-config dpkg-dev \
-  libgtest-dev googletest python3 python3-numpy python3-matplotlib
+  libgtest-dev googletest python3 python3-numpy python3-matplotlib python3-scipy

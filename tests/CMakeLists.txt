@@ -155,3 +155,13 @@ if(python_found)
   set_tests_properties(crack_path_tool example_beam example_biaxial_crack_faces PROPERTIES
     FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+
+# the quasi-static reference solver (python/brittle_static.py, benchmarks/static_reference.py)
+if(python_found)
+  foreach(part patch panels beam)
+    add_test(NAME static_reference_${part}
+      COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_static_reference.py ${part})
+    set_tests_properties(static_reference_${part} PROPERTIES LABELS static
+      ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
+  endforeach()
+endif()

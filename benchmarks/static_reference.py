@@ -1,0 +1,263 @@
+#!/usr/bin/python3
+"""Exact quasi-static references of the benchmark scenes (MODEL.md section 6).
+
+Builds a scene with the conventions of its deck, solves the linear lattice
+exactly (python/brittle_static.py: sparse direct solve, the package's own
+pair criterion) and grows the crack rupture by rupture. What the dynamic
+decks must reproduce when loaded slowly enough, without their dynamics.
+
+    /usr/bin/python3 benchmarks/static_reference.py panel --kind mt --aL 3/22 --Ld 11
+    /usr/bin/python3 benchmarks/static_reference.py biaxial --Ld 88 --ruptures 40 --out /tmp/bx
+
+panel prints Sigma_max sqrt(L)/K_IC at the first rupture (growth from the
+pre-crack is unstable, so that is the peak; MODEL.md 6's table); biaxial
+prints the kink over 0.05 L at both tips (python/crack_path.py's measure),
+and writes the rupture file, readable by crack_path.py, to --out.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+from fractions import Fraction
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+import brittle_static as bs  # noqa: E402
+import crack_path  # noqa: E402
+
+KN = 1.0e4
+NU = 1.0 / 7.0
+KT = KN * (1.0 - 3.0 * NU) / (1.0 + NU)     # MODEL.md 1: kt/kn = 0.5 at nu = 1/7
+E = KN * math.sqrt(3.0) * (1.0 - NU)         # plane stress, h = d = 1
+ROW = math.sqrt(3.0) / 2.0
+
+
+def hex_rows(nx, ny, odd_rows_full=True):
+    """x = i + (j mod 2)/2, y = j sqrt3/2 (d = 1)."""
+    pts = []
+    for j in range(ny):
+        n = nx if (j % 2 == 0 or odd_rows_full) else nx - 1
+        pts += [(i + 0.5 * (j % 2), j * ROW) for i in range(n)]
+    return np.array(pts)
+
+
+def cut(lat, solver, p1, p2):
+    """Remove the bonds crossing the segment p1-p2 (brittle/crack's rule)."""
+    x = lat.x
+    hit = crack_path._crosses(x[lat.bonds[:, 0]], x[lat.bonds[:, 1]], p1, p2)
+    solver.alive &= ~hit
+    return int(hit.sum())
+
+
+def dofs(idx, comp):
+    return 3 * np.asarray(idx, int) + comp
+
+
+# ---------------------------------------------------------------- panels
+def panel(kind, aL, Ld):
+    """MODEL.md 6's panel: returns Sigma_max sqrt(L)/K_IC and the first rupture."""
+    L = Ld
+    ny = round(3 * L / ROW) + 1
+    x = hex_rows(Ld, ny)
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    y = x[:, 1]
+    bot = np.flatnonzero(y < 0.3 * ROW)
+    top = np.flatnonzero(y > (ny - 1 - 0.3) * ROW)
+    fixed = np.concatenate([dofs(bot, 1), dofs(top, 1), dofs(bot[:1], 0)])
+    values = np.concatenate([np.zeros(len(bot)), np.ones(len(top)), [0.0]])
+    s = bs.Solver(lat, KN, KT, fixed, values)
+    jc = ny // 2
+    ycut = (jc + 0.5) * ROW
+    xm = 0.5 * (x[:, 0].min() + x[:, 0].max())
+    mid = 0.5 * (x[lat.bonds[:, 0]] + x[lat.bonds[:, 1]])
+    across = (np.abs(mid[:, 1] - ycut) < 0.25 * ROW)
+    a = aL * L
+    if kind == "mt":
+        gone = across & (np.abs(mid[:, 0] - xm) < a)
+    else:
+        gone = across & (((mid[:, 0] - (x[:, 0].min() - 0.5)) < a) | (((x[:, 0].max() + 0.5) - mid[:, 0]) < a))
+    s.alive &= ~gone
+    ntop = len(top)
+    rec = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), np.ones(len(x), bool), 1,
+                  reaction=lambda f: f[dofs(top, 1)].sum() / ntop)
+    return rec[0]["load"] * math.sqrt(L), rec[0], int(gone.sum())
+
+
+# ---------------------------------------------------------------- biaxial
+def biaxial(Ld, alpha_deg=60.0, aL=0.41, Sratio=None, shift=True):
+    """in.biaxial's plate, walls and crack. Returns (solver, lattice, evaluated,
+    reaction, tips, info)."""
+    L = Ld
+    ny = round(L / ROW) + 1
+    x = hex_rows(Ld, ny)
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    xmin, xmax = x[:, 0].min(), x[:, 0].max()
+    ymin, ymax = x[:, 1].min(), x[:, 1].max()
+    xm, ym = 0.5 * (xmin + xmax), 0.5 * (ymin + ymax)
+    al = math.radians(alpha_deg)
+    R = -math.tan(al) ** 2 if Sratio is None else Sratio
+    exey = (R - NU) / (1.0 - NU * R)
+    bot = np.flatnonzero(x[:, 1] <= ymin + 0.3)
+    top = np.flatnonzero(x[:, 1] >= ymax - 0.3)
+    left = np.flatnonzero(x[:, 0] <= xmin + 0.8)
+    right = np.flatnonzero(x[:, 0] >= xmax - 0.8)
+    yw = np.concatenate([bot, top])
+    xw = np.concatenate([left, right])
+    fixed = np.concatenate([dofs(yw, 1), dofs(xw, 0)])
+    values = np.concatenate([x[yw, 1] - ym, exey * (x[xw, 0] - xm)])
+    s = bs.Solver(lat, KN, KT, fixed, values)
+    tx, ty = math.sin(al), math.cos(al)
+    nx_, ny_ = -ty, tx
+    cn = nx_ * xm + ny_ * ym
+    cshift = ((round(2.0 * cn - 0.5) + 0.5) / 2.0 - cn) if shift else 0.0
+    cx, cy = xm + cshift * nx_, ym + cshift * ny_
+    a = aL * L
+    p1 = (cx - 0.5 * a * tx, cy - 0.5 * a * ty)
+    p2 = (cx + 0.5 * a * tx, cy + 0.5 * a * ty)
+    ncut = cut(lat, s, p1, p2)
+    inner = ((x[:, 0] >= xmin + 2) & (x[:, 0] <= xmax - 2)
+             & (x[:, 1] >= ymin + 2) & (x[:, 1] <= ymax - 2))
+    W = len(bot)
+    tips = [(p2[0], p2[1], 90.0 - alpha_deg), (p1[0], p1[1], 270.0 - alpha_deg)]
+    info = dict(disks=len(x), cut=ncut, crack=[p1, p2], Sratio=R, strain_ratio=exey)
+    return s, lat, inner, (lambda f: f[dofs(top, 1)].sum() / W), tips, info
+
+
+def run_biaxial(args):
+    s, lat, inner, reaction, tips, info = biaxial(args.Ld, args.alpha, args.aL, shift=not args.noshift)
+    print(f"biaxial static: L/d {args.Ld} alpha {args.alpha} a/L {args.aL}: {info['disks']} disks, "
+          f"{info['cut']} bonds cut, crack ({info['crack'][0][0]:.3f}, {info['crack'][0][1]:.3f})-"
+          f"({info['crack'][1][0]:.3f}, {info['crack'][1][1]:.3f})")
+    L = args.Ld
+
+    def show(r):
+        print(f"  rupture at ({r['xmid']:.3f}, {r['ymid']:.3f}), Sigma_y sqrt(L) = {r['load'] * math.sqrt(L):.5f}",
+              flush=True)
+    recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), inner, args.ruptures, reaction=reaction,
+                   on_rupture=show if args.verbose else None)
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "ruptures_static.txt")
+    bs.write_ruptures(path, recs, title="biaxial static")
+    r = crack_path.read_ruptures(path)
+    res = crack_path.analyse(r, tips, 0.05 * L, annulus=(0.05 * L, 0.15 * L))
+    loads = [rec["load"] * math.sqrt(L) for rec in recs]
+    out = dict(scene="biaxial_static", Ld=L, alpha=args.alpha, aL=args.aL, shift=not args.noshift,
+               ruptures=len(recs), first=loads[0], peak_first_n=max(loads),
+               kink1_deg=res[0]["kink_deg"], kink2_deg=res[1]["kink_deg"],
+               kink1_unit_deg=res[0]["kink_unit_mean_deg"], kink2_unit_deg=res[1]["kink_unit_mean_deg"],
+               dir_annulus_x1_deg=res[0].get("dir_annulus_from_x_deg"),
+               dir_annulus_x2_deg=res[1].get("dir_annulus_from_x_deg"))
+    print(f"biaxial static: first rupture Sigma_y sqrt(L)/K_IC = {loads[0]:.5f}; "
+          f"kink over 0.05 L {out['kink1_deg']} / {out['kink2_deg']} deg (upper / lower tip; exact model "
+          "-74.8 / -71.9 in magnitude, MTS -70.53)")
+    with open(os.path.join(args.out, "static.json"), "w") as fh:
+        json.dump(out, fh, indent=1)
+    return out
+
+
+# ---------------------------------------------------------------- beam
+def lround(v):
+    """LAMMPS's round(): halves away from zero (for v >= 0)."""
+    return math.floor(v + 0.5)
+
+
+def beam(Ld):
+    """in.beam's phi = 0 beam (tip gap). Returns (solver, lattice, evaluated,
+    reaction, tip, info); the load is P per unit load-point displacement."""
+    L = Ld
+    ny = lround(L / ROW) + 1
+    pts = []
+    for j in range(ny):
+        off = 0.5 * (j % 2)
+        i0, i1 = math.ceil(-0.1 * L - 1e-6 - off), math.floor(2.1 * L + 1e-6 - off)
+        pts += [(i + off, j * ROW) for i in range(i0, i1 + 1)]
+    x = np.array(pts)
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    ymin, ymax = x[:, 1].min(), x[:, 1].max()
+    offt = ((ny - 1) % 2) * 0.5
+    xs1, xs2 = 0.0, float(lround(2.0 * L))
+    xP = lround(0.75 * L - offt) + offt
+    xc = math.floor(0.6 * L) / 2.0 + 0.25
+    q = math.sqrt(3.0) / 4.0
+    nlast = 2 * lround((0.5 * L / q - 1.5) / 2) + 1
+    ytip = (nlast + 0.5) * q
+    bottom, topb = x[:, 1] <= ymin + 0.3, x[:, 1] >= ymax - 0.3
+    sup1 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 1.2))
+    sup2 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs2) <= 1.2))
+    pin = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 0.1))
+    load = np.flatnonzero(topb & (np.abs(x[:, 0] - xP) <= 1.2))
+    assert (len(sup1), len(sup2), len(load), len(pin)) == (3, 3, 3, 1)
+    sup = np.concatenate([sup1, sup2])
+    fixed = np.concatenate([dofs(sup, 1), dofs(pin, 0), dofs(load, 1)])
+    values = np.concatenate([np.zeros(len(sup) + 1), -np.ones(len(load))])
+    s = bs.Solver(lat, KN, KT, fixed, values)
+    ncut = cut(lat, s, (xc, -5.0), (xc, ytip))
+    rex = 2.0 * L / 11.0
+    near = np.zeros(len(x), bool)
+    for cx, grp in ((xs1, sup1), (xs2, sup2), (xP, load)):
+        near |= np.hypot(x[:, 0] - cx, x[:, 1] - x[grp, 1].mean()) <= rex
+    kI = 8.76 * 0.1875 * math.sqrt(math.pi * 0.5)
+    kII = 1.39 * 0.625 * math.sqrt(math.pi * 0.5)
+    rr = math.hypot(kI, 3.0 * kII)
+    th0 = math.asin(kII / rr) - math.acos(kI / rr)
+    ktt = math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
+    info = dict(disks=len(x), cut=ncut, xc=xc, ytip=ytip, Pref=math.sqrt(L) / ktt)
+    return s, lat, ~near, (lambda f: -f[dofs(load, 1)].sum()), (xc, ytip, 90.0), info
+
+
+def run_beam(args):
+    s, lat, crit, reaction, tip, info = beam(args.Ld)
+    L = args.Ld
+    recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures, reaction=reaction)
+    ratios = [r["load"] / info["Pref"] for r in recs]
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "ruptures_static.txt")
+    bs.write_ruptures(path, recs, title="beam static")
+    res = crack_path.analyse(crack_path.read_ruptures(path), [tip], 0.15 * L)
+    reach = res[0]["reach"]
+    out = dict(scene="beam_static", Ld=L, ruptures=len(recs), first=ratios[0], peak=max(ratios),
+               kink_deg=res[0]["kink_deg"], kink_unit_deg=res[0]["kink_unit_mean_deg"], reach=reach)
+    print(f"beam static: L/d {L}: {info['disks']} disks, {info['cut']} bonds cut, tip ({info['xc']}, "
+          f"{info['ytip']:.4f}); P_first/P_ref = {ratios[0]:.5f} (MODEL.md 6: 1.098, 1.057, 1.084 at "
+          f"L/d 22, 44, 88); largest over {len(recs)} ruptures {max(ratios):.5f}; kink over 0.15 L "
+          f"{out['kink_deg']} deg (exact model 38.7 at 44, 35.3 at 88; MTS 41.4), crack reach {reach:.2f}")
+    with open(os.path.join(args.out, "static.json"), "w") as fh:
+        json.dump(out, fh, indent=1)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="scene", required=True)
+    p = sub.add_parser("panel")
+    p.add_argument("--kind", choices=("mt", "dent"), default="mt")
+    p.add_argument("--aL", default="3/22")
+    p.add_argument("--Ld", type=int, default=11)
+    b = sub.add_parser("biaxial")
+    b.add_argument("--Ld", type=int, default=44)
+    b.add_argument("--alpha", type=float, default=60.0)
+    b.add_argument("--aL", type=float, default=0.41)
+    b.add_argument("--ruptures", type=int, default=30)
+    b.add_argument("--noshift", action="store_true", help="crack centred on the plate, not between lattice lines")
+    b.add_argument("--out", default=".")
+    b.add_argument("--verbose", action="store_true")
+    m = sub.add_parser("beam")
+    m.add_argument("--Ld", type=int, default=22)
+    m.add_argument("--ruptures", type=int, default=1)
+    m.add_argument("--out", default=".")
+    args = ap.parse_args(argv)
+    if args.scene == "panel":
+        v, rec, ncut = panel(args.kind, float(Fraction(args.aL)), args.Ld)
+        print(f"panel static: {args.kind.upper()} {args.aL} L/d {args.Ld}: {ncut} bonds cut, "
+              f"Sigma_max sqrt(L)/K_IC = {v:.5f} (first rupture at ({rec['xmid']:.3f}, {rec['ymid']:.3f}))")
+    elif args.scene == "beam":
+        run_beam(args)
+    else:
+        run_biaxial(args)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,104 @@
+"""The quasi-static reference solver (python/brittle_static.py) against exact answers.
+
+    test_static_reference.py patch       homogeneous strain and rigid rotation
+    test_static_reference.py panels      MODEL.md 6's independent solution, L/d 11
+    test_static_reference.py beam        MODEL.md 6's beam first-rupture load, L/d 22
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+sys.path.insert(0, os.path.join(HERE, "..", "benchmarks"))
+import brittle_static as bs  # noqa: E402
+import static_reference as sr  # noqa: E402
+
+failures = []
+
+
+def check(name, ok, detail):
+    print(f"{'ok  ' if ok else 'FAIL'} {name}: {detail}")
+    if not ok:
+        failures.append(name)
+
+
+def patch():
+    """Interior forces vanish under a homogeneous strain (theta = 0) and a
+    rigid rotation (theta = omega); the pair criterion then returns the
+    continuum principal stress of plane stress, sigma = E/(1-nu^2) (...)."""
+    x = sr.hex_rows(12, 12)
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    s = bs.Solver(lat, sr.KN, sr.KT, [], [])
+    K = s.stiffness()
+    interior = np.flatnonzero((x[:, 0] > 1.2) & (x[:, 0] < 9.8) & (x[:, 1] > 1.2) & (x[:, 1] < 8.3))
+    idof = np.concatenate([3 * interior, 3 * interior + 1, 3 * interior + 2])
+    rng = np.random.default_rng(7)
+    crit = bs.Criterion(1.0, 1.0, sr.E, sr.NU)
+    worst_f = worst_s = 0.0
+    for _ in range(5):
+        eps = rng.normal(size=(2, 2)) * 1e-3
+        eps = 0.5 * (eps + eps.T)
+        u = np.zeros(3 * len(x))
+        u[0::3] = x @ eps[0]
+        u[1::3] = x @ eps[1]
+        f = K @ u
+        worst_f = max(worst_f, np.abs(f[idof]).max() / (sr.KN * np.abs(eps).max()))
+        # continuum plane stress
+        c = sr.E / (1 - sr.NU ** 2)
+        sig = c * ((1 - sr.NU) * eps + sr.NU * np.trace(eps) * np.eye(2))
+        dn, dt, N, T = s.bond_response(u)
+        P = lat.pairs
+        k = P[:, 0].astype(int)
+        use = np.isin(k, interior)
+        bi, si, bj, sj = P[use, 1].astype(int), P[use, 2], P[use, 3].astype(int), P[use, 4]
+        si6 = np.column_stack([si * lat.e[bi, 0], si * lat.e[bi, 1], N[bi], T[bi], dn[bi], dt[bi]])
+        sj6 = np.column_stack([sj * lat.e[bj, 0], sj * lat.e[bj, 1], N[bj], T[bj], dn[bj], dt[bj]])
+        ktt = crit.ktt(si6, sj6)
+        # s_I is the principal stress whose axis is within 45 deg of the pair bisector
+        n = (si6[:, :2] + sj6[:, :2]) / math.sqrt(3.0)
+        w, v = np.linalg.eigh(sig)
+        near_first = np.abs(n @ v[:, 0]) > np.abs(n @ v[:, 1])
+        expect = np.where(near_first, w[0], w[1]) * math.sqrt(math.pi / 2)
+        worst_s = max(worst_s, np.abs(ktt - expect).max() / np.abs(w).max())
+    check("homogeneous strain: interior forces", worst_f < 1e-12, f"max |f|/(kn |eps|) = {worst_f:.2e}")
+    check("homogeneous strain: pair K_tt = continuum s_I sqrt(pi d/2)", worst_s < 1e-12,
+          f"max error / |sigma| = {worst_s:.2e} over {len(ktt)} pairs x 5 strains")
+    om = 1e-3
+    u = np.zeros(3 * len(x))
+    u[0::3] = -om * x[:, 1]
+    u[1::3] = om * x[:, 0]
+    u[2::3] = om
+    f = K @ u
+    check("rigid rotation: no force anywhere", np.abs(f).max() < 1e-12 * sr.KN,
+          f"max |f| = {np.abs(f).max():.2e} (kn {sr.KN:g})")
+
+
+def panels():
+    """MODEL.md 6's table at L/d = 11 (an independent sparse direct solver),
+    given to 4 decimals: agreement to rounding."""
+    table = {("mt", "3/22"): 1.3328, ("mt", "6/22"): 0.8287, ("dent", "3/22"): 1.4249,
+             ("dent", "6/22"): 0.9312}
+    from fractions import Fraction
+    for (kind, aL), ref in table.items():
+        v, rec, ncut = sr.panel(kind, float(Fraction(aL)), 11)
+        check(f"panel {kind.upper()} {aL} L/d 11", abs(v - ref) <= 6e-5,
+              f"Sigma_max sqrt(L)/K_IC = {v:.5f}, MODEL.md 6: {ref:.4f}, {ncut} bonds cut")
+
+
+def beam():
+    """MODEL.md 6: P_first/P_ref = 1.098 at L/d 22 (3 decimals)."""
+    s, lat, crit, reaction, tip, info = sr.beam(22)
+    rec = bs.grow(s, bs.Criterion(1.0, 1.0, sr.E, sr.NU), crit, 1, reaction=reaction)
+    ratio = rec[0]["load"] / info["Pref"]
+    check("beam L/d 22 first rupture", abs(ratio - 1.098) <= 6e-4,
+          f"P_first/P_ref = {ratio:.5f}, MODEL.md 6: 1.098; at ({rec[0]['xmid']:.2f}, {rec[0]['ymid']:.2f}),"
+          f" tip ({info['xc']}, {info['ytip']:.3f})")
+
+
+if __name__ == "__main__":
+    {"patch": patch, "panels": panels, "beam": beam}[sys.argv[1]]()
+    print(f"{'FAIL' if failures else 'passed'}: {len(failures)} failed")
+    sys.exit(1 if failures else 0)
