@@ -164,8 +164,8 @@ def lround(v):
     return math.floor(v + 0.5)
 
 
-def beam(Ld):
-    """in.beam's phi = 0 beam (tip gap). Returns (solver, lattice, evaluated,
+def beam(Ld, tip="gap"):
+    """in.beam's phi = 0 beam (tip gap or row). Returns (solver, lattice, evaluated,
     reaction, tip, info); the load is P per unit load-point displacement."""
     L = Ld
     ny = lround(L / ROW) + 1
@@ -182,7 +182,10 @@ def beam(Ld):
     xP = lround(0.75 * L - offt) + offt
     xc = math.floor(0.6 * L) / 2.0 + 0.25
     q = math.sqrt(3.0) / 4.0
-    nlast = 2 * lround((0.5 * L / q - 1.5) / 2) + 1
+    if tip == "gap":
+        nlast = 2 * lround((0.5 * L / q - 1.5) / 2) + 1
+    else:
+        nlast = 2 * lround((0.5 * L / q - 0.5) / 2)
     ytip = (nlast + 0.5) * q
     bottom, topb = x[:, 1] <= ymin + 0.3, x[:, 1] >= ymax - 0.3
     sup1 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 1.2))
@@ -209,7 +212,7 @@ def beam(Ld):
 
 
 def run_beam(args):
-    s, lat, crit, reaction, tip, info = beam(args.Ld)
+    s, lat, crit, reaction, tip, info = beam(args.Ld, args.tip)
     L = args.Ld
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures, reaction=reaction)
     ratios = [r["load"] / info["Pref"] for r in recs]
@@ -247,6 +250,7 @@ def main(argv=None):
     m = sub.add_parser("beam")
     m.add_argument("--Ld", type=int, default=22)
     m.add_argument("--ruptures", type=int, default=1)
+    m.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
     m.add_argument("--out", default=".")
     args = ap.parse_args(argv)
     if args.scene == "panel":

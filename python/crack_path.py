@@ -13,10 +13,12 @@ the bottom face has axis 90).
 Measures, per tip, from the ruptures assigned to it (the nearest tip):
 
 - kink angle: the direction of the mean vector from the tip to the rupture
-  midpoints within `radius` of the tip and ahead of it ((p - tip).axis > 0),
-  measured from the axis, in degrees, counter-clockwise positive (the sign
-  convention of the MTS formula of MODEL.md section 4: the beam's crack
-  turning towards the load, +x, is negative);
+  midpoints within `radius` of the tip (all of them, as MODEL.md 6's exact
+  solution measures it: under mode II the tip's damage also spreads
+  sideways), measured from the axis, in degrees, counter-clockwise
+  positive (the sign convention of the MTS formula of MODEL.md section 4:
+  the beam's crack turning towards the load, +x, is negative); also given
+  from the midpoints ahead of the tip only ((p - tip).axis > 0);
 - direction over an annulus r1 < |p - tip| <= r2: the principal axis of the
   midpoints there, oriented away from the tip; given both from the crack
   axis and from the +x axis (to show a path turning towards the horizontal);
@@ -108,12 +110,13 @@ def assign(r, tips):
     return np.argmin(d, axis=1)
 
 
-def kink(points, tip, axis_deg, radius):
-    """Kink angle (deg, CCW from the axis) of the mean vector tip -> points within radius, ahead."""
+def kink(points, tip, axis_deg, radius, ahead_only=False):
+    """Kink angle (deg, CCW from the axis) of the mean vector tip -> points within radius
+    (only those ahead of the tip if ahead_only)."""
     ax = _unit(axis_deg)
     v = points - np.asarray(tip[:2])
     dist = np.hypot(v[:, 0], v[:, 1])
-    sel = (dist <= radius) & (v @ ax > 0.0)
+    sel = (dist <= radius) & ((v @ ax > 0.0) if ahead_only else True)
     if not np.any(sel):
         return None, 0
     m = v[sel].mean(axis=0)
@@ -190,9 +193,11 @@ def analyse(r, tips, radius, annulus=None, bin_width=1.0, series=None, load="P")
         mine = near == i
         p = pts[mine]
         k, n = kink(p, t, t[2], radius)
+        ka, na = kink(p, t, t[2], radius, ahead_only=True)
         ku = kink_of_unit_vectors(p, t, t[2], radius)
         res = dict(tip=[float(t[0]), float(t[1])], axis_deg=float(t[2]), radius=float(radius),
                    kink_deg=None if k is None else round(k, 3), n_kink=n, n_ruptures=int(mine.sum()),
+                   kink_ahead_deg=None if ka is None else round(ka, 3), n_kink_ahead=na,
                    kink_unit_mean_deg=None if ku is None else round(ku, 3))
         if annulus:
             a_ax, a_x, na = direction(p, t, t[2], annulus[0], annulus[1])
@@ -250,12 +255,18 @@ def _crosses(p, q, a, b):
     return (orient(p, q, a) * orient(p, q, b) < 0) & (orient(a, b, p) * orient(a, b, q) < 0)
 
 
-def crack_faces(bonds, atoms, segment, kn=1.0e4, l0=1.0):
+def crack_faces(bonds, atoms, segment, kn=1.0e4, l0=1.0, face=False):
     """The bonds across a pre-crack segment (x1 y1 x2 y2), from a bond dump
     (id1 id2 dist engpot force) and an atom dump (id x y): the largest
     overlap l0 - l (interpenetration), the largest tension they carry, and
     the largest energy beyond the normal-contact energy kn dn^2/2 (that is,
-    shear energy kt dt^2/2: a broken bond has none). l0: the lattice spacing."""
+    shear energy kt dt^2/2: a broken bond has none). l0: the lattice spacing.
+
+    face: the faces have brittle/crack's contact face, which pushes along
+    the face normal only, with energy kn g^2/2 (g the normal gap): the
+    overlap is then the interpenetration across the face, sqrt(2 e/kn),
+    shear_energy is None (the law has no shear: a sliding pair may come
+    closer along its line of centres, given as line_overlap)."""
     ids = atoms["id"].astype(np.int64)
     pos = np.zeros((ids.max() + 1, 2))
     pos[ids, 0], pos[ids, 1] = atoms["x"], atoms["y"]
@@ -264,6 +275,13 @@ def crack_faces(bonds, atoms, segment, kn=1.0e4, l0=1.0):
     across = _crosses(p, q, segment[:2], segment[2:])
     dist, e, f = bonds["dist"][across], bonds["engpot"][across], bonds["force"][across]
     dn = dist - l0
+    if face:
+        return dict(n=int(across.sum()),
+                    overlap=float(np.sqrt(2.0 * max(0.0, e.max()) / kn)) if len(e) else 0.0,
+                    n_closed=int((e > 0).sum()),
+                    tension=float(max(0.0, (-f).max())) if len(f) else 0.0,
+                    shear_energy=None,
+                    line_overlap=float(max(0.0, -dn.min())) if len(dn) else 0.0)
     return dict(n=int(across.sum()),
                 overlap=float(max(0.0, -dn.min())) if len(dn) else 0.0,
                 n_closed=int((dn < 0).sum()),
@@ -339,6 +357,8 @@ def main(argv=None):
                     help="check the bonds across the pre-crack X1 Y1 X2 Y2: a bond dump local "
                          "(id1 id2 dist engpot force) and an atom dump (id x y)")
     ap.add_argument("--kn", type=float, default=1.0e4, help="normal stiffness for --faces (default 1e4)")
+    ap.add_argument("--face-contact", action="store_true",
+                    help="--faces: the faces have brittle/crack ... contact face")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
 
@@ -353,6 +373,7 @@ def main(argv=None):
             for i, x in enumerate(res, 1):
                 f.write("variable kink%d string %s\n" % (i, "none" if x["kink_deg"] is None else f"{x['kink_deg']:.3f}"))
                 f.write("variable nkink%d string %d\n" % (i, x["n_kink"]))
+                f.write("variable kinkA%d string %s\n" % (i, "none" if x["kink_ahead_deg"] is None else f"{x['kink_ahead_deg']:.3f}"))
                 f.write("variable reach%d string %.3f\n" % (i, x["reach"]))
                 if args.annulus:
                     for key, name in (("dir_annulus_from_axis_deg", "dirA"), ("dir_annulus_from_x_deg", "dirX"),
@@ -362,13 +383,14 @@ def main(argv=None):
     out = dict(ruptures=args.ruptures, n_ruptures=int(len(r["x"])), tips=res)
     if args.faces:
         fc = crack_faces(read_bonds(args.faces[0]), read_atoms(args.faces[1]),
-                         [float(v) for v in args.faces[2:]], args.kn)
+                         [float(v) for v in args.faces[2:]], args.kn, face=args.face_contact)
         out["faces"] = fc
         if args.lammps:
             with open(args.lammps, "a") as f:
                 f.write("variable overlap string %.6g\nvariable ftension string %.6g\n"
                         "variable eshear string %.6g\nvariable nfaces string %d\n"
-                        % (fc["overlap"], fc["tension"], fc["shear_energy"], fc["n"]))
+                        % (fc["overlap"], fc["tension"],
+                           -1.0 if fc["shear_energy"] is None else fc["shear_energy"], fc["n"]))
     if series is not None and args.load in series and len(series["step"]):
         pk, st, tm = load_peak(series, args.load)
         out.update(load_peak=pk, load_peak_step=st, load_peak_time=tm)
@@ -391,7 +413,7 @@ def main(argv=None):
         if "faces" in out:
             fc = out["faces"]
             print(f"crack faces: {fc['n']} bonds across, {fc['n_closed']} closed; largest overlap {fc['overlap']:.4g}, "
-                  f"tension {fc['tension']:.4g}, shear energy {fc['shear_energy']:.4g}")
+                  f"tension {fc['tension']:.4g}, shear energy {fc['shear_energy']}")
         if "load_peak" in out:
             print(f"peak load {out['load_peak']:.6g} at step {out['load_peak_step']}")
     return 0

@@ -13,6 +13,10 @@ endfunction()
 add_executable(test_contact_law test_contact_law.cpp)
 target_link_libraries(test_contact_law PRIVATE brittledem GTest::gtest GTest::gtest_main)
 add_test(NAME contact_law COMMAND test_contact_law)
+add_executable(test_face_contact test_face_contact.cpp)
+target_link_libraries(test_face_contact PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_face_contact PRIVATE -Wall -Wextra)
+add_test(NAME face_contact COMMAND test_face_contact)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_executable(test_timestep test_timestep.cpp)
@@ -165,3 +169,8 @@ if(python_found)
       ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
   endforeach()
 endif()
+
+# data files: read_data cuts lines beyond 255 characters; a cut state row is refused
+add_test(NAME data_file_long_rows_refused COMMAND ${LMP} -log none -in ${DECKS}/in.data_rows -var size 8)
+set_tests_properties(data_file_long_rows_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "ERROR: (Incorrect format in BRITTLE_STATE section|Bond brittle: the two atoms of bond [0-9]+-[0-9]+ hold different states)")

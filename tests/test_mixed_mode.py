@@ -52,7 +52,8 @@ def test_crack_path():
         # tip 1: axis +y, kink -40 deg (towards +x); tip 2: axis 210 deg, kink -70 deg
         synthetic(rup, (10.0, 20.0), 90.0, -40.0, 30)
         synthetic(rup, (-30.0, -10.0), 210.0, -70.0, 30, step0=105, seed=2)
-        # a rupture far from both tips, behind tip 1: must not enter the kink
+        # a rupture behind tip 1, 5 d from it: in the kink (all midpoints within
+        # the radius), not in the kink ahead of the tip
         with open(rup, "a") as f:
             f.write("150 1 2 10.2 15.0 1.0 1.0 1 3\n")
         ser = os.path.join(d, "series.txt")
@@ -65,9 +66,15 @@ def test_crack_path():
         series = cp.read_series(ser)
         res = cp.analyse(r, [(10.0, 20.0, 90.0), (-30.0, -10.0, 210.0)], radius=6.0,
                          annulus=(3.0, 12.0), series=series)
-        k1, k2 = res[0]["kink_deg"], res[1]["kink_deg"]
-        check(abs(k1 + 40.0) < 1.0, f"kink at tip 1 = {k1} (want -40 +/- 1)")
+        k1, k2 = res[0]["kink_ahead_deg"], res[1]["kink_deg"]
+        check(abs(k1 + 40.0) < 1.0, f"kink ahead of tip 1 = {k1} (want -40 +/- 1)")
         check(abs(k2 + 70.0) < 1.0, f"kink at tip 2 = {k2} (want -70 +/- 1)")
+        p1 = np.column_stack([r["x"], r["y"]]) - [10.0, 20.0]
+        near1 = p1[np.hypot(p1[:, 0], p1[:, 1]) <= 6.0]
+        want = -math.degrees(math.atan2(near1[:, 0].mean(), near1[:, 1].mean()))
+        check(len(near1) == 12 and abs(res[0]["kink_deg"] - want) < 1e-3,
+              f"kink at tip 1 over all {res[0]['n_kink']} midpoints within 6 d = {res[0]['kink_deg']} "
+              f"(want {want:.3f}, 12 midpoints)")
         check(res[0]["kink_unit_mean_deg"] is not None, "the circular-mean kink is reported")
         # an L-shaped path: 4 ruptures straight ahead, then 4 at 90 deg, 4 d away:
         # the mean vector and the mean of unit vectors weigh them differently
@@ -80,7 +87,7 @@ def test_crack_path():
         check(abs(kv + math.degrees(math.atan2(mv[0], mv[1]))) < 1e-9, f"mean-vector kink {kv}")
         check(abs(ku + math.degrees(math.atan2(mu[0], mu[1]))) < 1e-9, f"unit-mean kink {ku}")
         # rupture k lies at sqrt((0.5 (k+1))^2 + 0.3^2): 11 of them within 6 d
-        check(res[0]["n_kink"] == 11, f"11 ruptures within 6 d ahead of tip 1 ({res[0]['n_kink']})")
+        check(res[0]["n_kink_ahead"] == 11, f"11 ruptures within 6 d ahead of tip 1 ({res[0]['n_kink_ahead']})")
         check(abs(res[0]["dir_annulus_from_axis_deg"] + 40.0) < 1.5,
               f"annulus direction at tip 1 = {res[0]['dir_annulus_from_axis_deg']} (want -40)")
         check(abs(res[1]["dir_annulus_from_x_deg"] - (210.0 - 70.0)) < 1.5,
@@ -106,7 +113,7 @@ def test_crack_path():
         txt = open(inc).read()
         check("variable kink string -" in txt, "include file defines the kink")
         js = json.load(open(os.path.join(d, "o.json")))
-        check(abs(js["tips"][0]["kink_deg"] - k1) < 1e-6, "JSON kink = module kink")
+        check(abs(js["tips"][0]["kink_deg"] - res[0]["kink_deg"]) < 1e-6, "JSON kink = module kink")
         # crack faces: a synthetic bond dump across a segment
         atoms = {"id": np.array([1, 2, 3, 4]), "x": np.array([0.0, 0.999, 5.0, 6.0]), "y": np.zeros(4)}
         bonds = {"id1": np.array([1, 3]), "id2": np.array([2, 4]), "dist": np.array([0.999, 1.0]),
@@ -165,12 +172,13 @@ def test_biaxial_faces(launcher, src):
     """A compressed inclined crack (Sigma_x/Sigma_y = -6, alpha 60: normal stress
     on the crack -0.75 Sigma_y): the broken bonds across it carry no tension and
     no shear, and their overlap is of the order of the far-field strain, far
-    below that of the same plate whose broken bonds have no contact."""
+    below that of the same plate whose broken bonds have no contact; the same
+    with brittle/crack's face contacts (their overlap: across the face)."""
     deck = os.path.join(src, "examples", "biaxial", "in.biaxial")
     tool = os.path.join(src, "python", "crack_path.py")
     out = {}
     with tempfile.TemporaryDirectory() as d:
-        for contact in ("yes", "no"):
+        for contact in ("yes", "no", "face"):
             res = os.path.join(d, f"r{contact}.jsonl")
             lmp(launcher, deck, d, ("Ld", 22), ("Sratio", -6), ("contact", contact), ("tool", tool),
                 ("result", res), ("transits", 20))
@@ -183,6 +191,11 @@ def test_biaxial_faces(launcher, src):
     check(y["eshear"] < 1e-9, "no shear across the crack")
     check(y["overlap"] < 0.2 * n["overlap"], "contacts keep the overlap far below that without contact")
     check(y["overlap"] < 0.01, "overlap below 1% of d")
+    f = out["face"]
+    print(f"contact face: interpenetration across the face {f['overlap']}, tension {f['ftension']}")
+    check(f["ftension"] == 0.0, "face contacts: no tension across the crack")
+    check(f["overlap"] < 0.2 * n["overlap"] and f["overlap"] < 0.01,
+          "face contacts keep the faces from interpenetrating")
 
 
 if __name__ == "__main__":

@@ -11,13 +11,16 @@
 namespace {
 const char *MOTION = "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.0005";
 
-// a lattice set in motion, with rotations and a pre-strain
-void start_scene(LammpsSession &s, bool damped)
+// a lattice set in motion, with rotations and a pre-strain; face: with a
+// 30-degree pre-crack whose faces are frictionless face contacts, which the
+// random motion closes and opens
+void start_scene(LammpsSession &s, bool damped, bool face = false)
 {
   LatticeSpec spec;
   if (damped) spec.bond_extra = "damp 0.01";
   s.cmd(lattice_deck(spec));
   s.cmd("run 0");    // reference state
+  if (face) s.cmd("brittle/crack 0.6 1.2 4.6 3.5094 contact face");
   s.cmd("displace_atoms all random 0.02 0.02 0 31 units box\n"
         "velocity all create 0.5 4 mom no rot no\n"
         "set group all omega 0 0 2.0");
@@ -37,10 +40,10 @@ void compare(const Snapshot &a, const Snapshot &b, const char *what, double tol)
 
 const int N = 2000;
 
-Snapshot straight_run(bool damped)
+Snapshot straight_run(bool damped, bool face = false)
 {
   LammpsSession s;
-  start_scene(s, damped);
+  start_scene(s, damped, face);
   s.cmd("run " + std::to_string(N));
   return snapshot(s);
 }
@@ -58,11 +61,11 @@ Snapshot split_run()
   return snapshot(s);
 }
 
-Snapshot restarted_run(bool damped)
+Snapshot restarted_run(bool damped, bool face = false)
 {
   const std::string file = "persistence_test.restart";
   LammpsSession s;
-  start_scene(s, damped);
+  start_scene(s, damped, face);
   s.cmd("run " + std::to_string(N / 2) + "\nwrite_restart " + file + "\nclear");
   s.cmd("dimension 2\nread_restart " + file);
   s.cmd(MOTION);
@@ -100,6 +103,17 @@ TEST(Persistence, DataFileRoundTripContinuesTheTrajectory)
   compare(straight_run(false), data_file_run(false), "undamped, N vs N/2 + data file + N/2",
           1e-10);
   compare(split_run(), data_file_run(true), "damped, N/2 + N/2 vs N/2 + data file + N/2", 1e-10);
+}
+
+// (a data file of this scene is refused: its face flags make state rows
+// longer than read_data's 255 characters; see tests/decks/in.data_rows)
+TEST(Persistence, FaceContactsSurviveRestart)
+{
+  const Snapshot straight = straight_run(false, true);
+  const Snapshot plain = straight_run(false, false);
+  // the face contacts act (the trajectory is not that of the intact lattice)
+  EXPECT_GT(difference(straight, plain).x, 1e-6);
+  compare(straight, restarted_run(false, true), "face crack, N vs N/2 + restart + N/2", 1e-10);
 }
 
 TEST(Persistence, StylesSurviveClear)

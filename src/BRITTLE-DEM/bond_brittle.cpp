@@ -87,6 +87,11 @@ void BondBrittle::compute(int eflag, int vflag)
       if (j < nlocal) keep_sample(j, i, type, b, false);
     }
     if (b.open) continue;    // an open crack carries no load
+    if (b.face) {
+      const double p = apply_face_contact(b, type, i, j, nlocal);
+      if (count_dissipation) power += p;
+      continue;
+    }
     const ContactKinematics &k = b.k;
     const ContactStiffness &c = b.c;
     const double l0 = b.l0;
@@ -146,8 +151,51 @@ BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owne
   b.c = bond_stiffness(type, b.l0);
   const int flags = state.flags(owner, s);
   b.broken = flags & BrittleState::BROKEN;
-  b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
+  b.face = b.broken && (flags & BrittleState::FACE);
+  if (b.face) {
+    b.f = face_kinematics(x[j][0] - x[i][0], x[j][1] - x[i][1], b.l0, state.a0(owner, s),
+                          BrittleState::face_psi(flags), state.theta(i), state.theta(j));
+    b.open = b.f.g >= 0.0 || (flags & BrittleState::NO_CONTACT);
+  } else {
+    b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
+  }
   return b;
+}
+
+/* ----------------------------------------------------------------------
+   a closed crack face (brittle_face_contact.h): pushes along its normal
+   with kn and the normal damper, never pulls, carries no shear
+------------------------------------------------------------------------- */
+
+double BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal)
+{
+  const FaceKinematics &fk = b.f;
+  double G = b.c.kn * fk.g;
+  double rate = 0.0;
+  if (damping[type] > 0.0) {
+    double **v = atom->v, **omega = atom->omega;
+    const double *rmass = atom->rmass;
+    rate = face_gap_rate(fk, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
+    const double mred = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+    G += 2.0 * damping[type] * std::sqrt(mred * b.c.kn) * rate;
+  }
+  G = std::min(G, 0.0);
+  const FaceLoads L = face_loads(fk, G);
+  double **f = atom->f, **torque = atom->torque, **x = atom->x;
+  if (i < nlocal) {
+    f[i][0] += L.fx;
+    f[i][1] += L.fy;
+    torque[i][2] += L.torque;
+  }
+  if (j < nlocal) {
+    f[j][0] -= L.fx;
+    f[j][1] -= L.fy;
+    torque[j][2] += L.torque;
+  }
+  if (evflag)
+    tally(i, j, nlocal, 0.5 * b.c.kn * fk.g * fk.g, L.fx, L.fy, x[i][0] - x[j][0],
+          x[i][1] - x[j][1]);
+  return 0.5 * ((i < nlocal) + (j < nlocal)) * (G - b.c.kn * fk.g) * rate;
 }
 
 BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondResponse &r,
@@ -162,7 +210,9 @@ BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondRe
   d.angle = k_first ? r.k.angle : (r.k.angle > 0.0 ? r.k.angle + PI - 2.0 * PI : r.k.angle + PI);
   // elastic forces, the same seen from either end; a broken bond carries
   // at most its compressive contact force
-  d.N = r.open ? 0.0 : r.c.kn * r.k.dn;
+  d.N = r.open ? 0.0
+      : r.face ? r.c.kn * r.f.g * (r.f.nx * r.k.ex + r.f.ny * r.k.ey)    // its part along e
+               : r.c.kn * r.k.dn;
   d.T = r.broken ? 0.0 : r.c.kt * r.k.dt;
   d.dn = r.k.dn;
   d.dt = r.k.dt;
@@ -197,6 +247,22 @@ int BondBrittle::disk_bonds(int k, DiskBond *out, int maxbonds)
     out[n++] = seen_from(b, type, r, k_first);
   }
   return n;
+}
+
+bool BondBrittle::cut_face(int k, int b, double nx, double ny)
+{
+  state.bind(lmp);
+  const tagint *tag = atom->tag;
+  const int s = state.find(k, tag[b]);
+  if (s < 0) return false;
+  // psi for the bond's orientation, from the smaller tag, like its a0
+  const bool k_first = tag[k] < tag[b];
+  const double sgn = k_first ? 1.0 : -1.0;
+  const double psi = face_angle(sgn * nx, sgn * ny, state.a0(k, s),
+                                0.5 * (state.theta(k) + state.theta(b)));
+  const int keep = state.flags(k, s) & (BrittleState::NO_CONTACT | BrittleState::DROPPED);
+  state.set_flags(k, s, keep | BrittleState::BROKEN | BrittleState::face_flags(psi));
+  return true;
 }
 
 bool BondBrittle::flag_bond(int k, tagint partner, int flags)
@@ -406,6 +472,7 @@ void BondBrittle::init_style()
                       "use 'comm_modify vel yes'");
 
   restore_state();
+  check_state_rows();
   if (modify->find_fix(FixBrittleRotation::FIX_ID) < 0)
     modify->add_fix(fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
   state.bind(lmp);
@@ -501,6 +568,10 @@ double BondBrittle::single(int type, double /*rsq*/, int i, int j, double &fforc
   if (tag[i] > tag[j]) std::swap(i, j);
   const BondResponse b = response(type, i, j, owner, s);
   if (b.open) return 0.0;
+  if (b.face) {    // not central: the part of the force along the line of centres
+    fforce = -b.c.kn * b.f.g * (b.f.nx * b.k.ex + b.f.ny * b.k.ey) / b.k.l;
+    return 0.5 * b.c.kn * b.f.g * b.f.g;
+  }
   fforce = -b.c.kn * b.k.dn / b.k.l;
   return b.broken ? 0.5 * b.c.kn * b.k.dn * b.k.dn : contact_energy(b.k, b.c.kn, b.c.kt);
 }
@@ -617,6 +688,40 @@ void BondBrittle::report_timestep()
 void BondBrittle::restore_state()
 {
   nslots = BrittleState::ensure(lmp, std::max(nslots, atom->bond_per_atom));
+}
+
+// Both atoms of a bond keep a copy of its state. A data file whose state
+// rows were longer than the 255 characters that read_data reads (6 slots
+// with 5-digit atom IDs) has lost their ends: the copies then differ.
+// Checked for the bonds whose two atoms are on the same rank.
+void BondBrittle::check_state_rows()
+{
+  if (!state.bind(lmp)) return;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  tagint bad[2] = {0, 0};
+  for (int i = 0; i < nlocal && !bad[0]; i++)
+    for (int s = 0; s < state.nslots; s++) {
+      const tagint p = state.partner(i, s);
+      if (p <= tag[i]) continue;    // empty, or seen from the other end
+      const int j = atom->map(p);
+      if (j < 0 || j >= nlocal) continue;
+      const int r = state.find(j, tag[i]);
+      if (r >= 0 && state.same_slot(i, s, j, r)) continue;
+      bad[0] = tag[i];
+      bad[1] = p;
+      break;
+    }
+  tagint any[2];
+  MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (any[0])
+    error->all(FLERR,
+               "Bond brittle: the two atoms of bond {}-{} hold different states: a data file "
+               "row of the {} section was longer than the 255 characters that read_data reads, "
+               "and was cut short. Continue from a restart file instead (write_restart keeps "
+               "the whole state); read_data without the fix keyword reads such a data file's "
+               "atoms and bonds only",
+               any[0], any[1], BrittleState::FIX_ID);
 }
 
 void *BondBrittle::extract(const char *str, int &dim)

@@ -16,6 +16,7 @@ BondStyle(brittle,BondBrittle);
 
 #include "bond.h"
 #include "brittle_contact_law.h"
+#include "brittle_face_contact.h"
 #include "brittle_state.h"
 
 #include <vector>
@@ -41,6 +42,9 @@ class BondBrittle : public Bond {
   // re-create the per-atom state storage now, e.g. after read_restart
   // when no run follows (write_data noinit): restores its restart data
   void restore_state();
+  // stop with an error when the two copies of a bond's state differ
+  // (read_data cut a state row short)
+  void check_state_rows();
 
   // elastic state of the bond i-j (i the smaller tag) kept in slot s of owner
   struct BondResponse {
@@ -49,6 +53,8 @@ class BondBrittle : public Bond {
     double l0;
     bool broken;
     bool open;    // broken and carrying no load: opening, or contact turned off
+    bool face;    // broken, its contact along a crack-face normal (f)
+    BrittleDEM::FaceKinematics f;
   };
   BondResponse response(int type, int i, int j, int owner, int s) const;
 
@@ -78,6 +84,9 @@ class BondBrittle : public Bond {
   }
   // add flags to owned atom k's copy of the state of its bond to partner
   bool flag_bond(int k, tagint partner, int flags);
+  // break owned atom k's copy of its bond to partner (closest image b) with
+  // a frictionless contact along the crack-face normal (nx, ny)
+  bool cut_face(int k, int b, double nx, double ny);
 
   // remove from the topology the broken bonds whose gap has opened beyond
   // DROP_GAP of their length, or whose partner is gone: a fragment may then
@@ -131,6 +140,8 @@ class BondBrittle : public Bond {
   void collect_stale_slots();
   void tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,
              double dely);
+  // the loads of a closed face contact; returns the dampers' power
+  double apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal);
   double present_length(int k, int m);
   void derive_type_constants(int t);
   // thickness of a bond of this type and reference length: h, or l0 if unset

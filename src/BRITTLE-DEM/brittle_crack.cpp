@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   BRITTLE-DEM: brittle/crack x1 y1 x2 y2 [contact yes|no]
+   BRITTLE-DEM: brittle/crack x1 y1 x2 y2 [contact yes|no|face]
    (distance units of the box). Bonds need their reference state: issue
    it after a "run 0".
 ------------------------------------------------------------------------- */
@@ -14,6 +14,7 @@
 #include "error.h"
 #include "force.h"
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -36,7 +37,7 @@ void BrittleCrack::command(int narg, char **arg)
 {
   if (narg != 4 && narg != 6)
     error->all(FLERR, "Illegal brittle/crack command: expected 'brittle/crack x1 y1 x2 y2 "
-                      "[contact yes|no]'");
+                      "[contact yes|no|face]'");
   auto *bond = dynamic_cast<BondBrittle *>(force->bond);
   if (!bond) error->all(FLERR, "Brittle/crack requires bond_style brittle");
   if (!domain->box_exist) error->all(FLERR, "Brittle/crack before the simulation box is defined");
@@ -45,13 +46,19 @@ void BrittleCrack::command(int narg, char **arg)
   const double q2[2] = {utils::numeric(FLERR, arg[2], false, lmp),
                         utils::numeric(FLERR, arg[3], false, lmp)};
   int flags = BrittleState::BROKEN;
+  bool face = false;
   if (narg == 6) {
     if (strcmp(arg[4], "contact") != 0)
       error->all(FLERR, "Brittle/crack: unknown keyword {}", arg[4]);
     if (strcmp(arg[5], "no") == 0) flags |= BrittleState::NO_CONTACT;
+    else if (strcmp(arg[5], "face") == 0) face = true;
     else if (strcmp(arg[5], "yes") != 0)
-      error->all(FLERR, "Brittle/crack: contact must be yes or no, got {}", arg[5]);
+      error->all(FLERR, "Brittle/crack: contact must be yes, no or face, got {}", arg[5]);
   }
+  // the unit normal of the segment, for contact face
+  const double len = std::hypot(q2[0] - q1[0], q2[1] - q1[1]);
+  if (len <= 0.0) error->all(FLERR, "Brittle/crack: the segment has zero length");
+  const double nx = -(q2[1] - q1[1]) / len, ny = (q2[0] - q1[0]) / len;
 
   // every owned end flags its own copy of the bond's state
   const int nlocal = atom->nlocal;
@@ -67,7 +74,8 @@ void BrittleCrack::command(int narg, char **arg)
     for (int q = 0; q < n; q++) {
       const int b = bonds[q].partner;
       if (!segments_cross(x[k], x[b], q1, q2)) continue;
-      bond->flag_bond(k, tag[b], flags);
+      if (face) bond->cut_face(k, b, nx, ny);
+      else bond->flag_bond(k, tag[b], flags);
       if (tag[k] < tag[b]) counts[0] += 1.0;
     }
   }

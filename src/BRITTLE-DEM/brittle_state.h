@@ -8,7 +8,10 @@
    "fix property/atom" integer array, which brings exchange, sorting,
    restart files and data files (it can be defined before read_data).
    Doubles are stored bit-exactly as two ints: fix property/atom writes
-   ints exactly but doubles with 6 digits only.
+   ints exactly but doubles with 6 digits only. read_data reads lines of
+   at most 255 characters and cuts longer ones silently, which a row of
+   6 slots with 5-digit atom IDs exceeds: the bond style then finds the
+   two copies of a bond's state differing (check_copies).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_BRITTLE_STATE_H
@@ -16,6 +19,7 @@
 
 #include "lmptype.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -29,8 +33,24 @@ class BrittleState {
 
   // BROKEN: no cohesion, a compression-only contact unless NO_CONTACT;
   // DROPPED: a broken bond whose crack opened wide, removed from the bond
-  // topology (the slot stays, so the rupture is still counted)
-  enum SlotFlag { BROKEN = 1, NO_CONTACT = 2, DROPPED = 4 };
+  // topology (the slot stays, so the rupture is still counted);
+  // FACE: its contact pushes along a crack-face normal (brittle_face_contact.h)
+  // whose angle psi to the bond is packed in the flags' bits from FACE_SHIFT
+  enum SlotFlag { BROKEN = 1, NO_CONTACT = 2, DROPPED = 4, FACE = 8 };
+  static constexpr int FACE_SHIFT = 8;
+  static constexpr int FACE_STEPS = 1 << 21;    // per pi/2: 7.5e-7 rad resolution
+  static constexpr double HALF_PI = 1.57079632679489661923;
+
+  // flags of a face contact at angle psi in [-pi/2, pi/2] (ints, so exact in restarts)
+  static int face_flags(double psi)
+  {
+    const long q = std::lround(psi / HALF_PI * FACE_STEPS) + FACE_STEPS;
+    return FACE | (int) (q << FACE_SHIFT);
+  }
+  static double face_psi(int flags)
+  {
+    return (double) ((flags >> FACE_SHIFT) - FACE_STEPS) * HALF_PI / FACE_STEPS;
+  }
 
   // Make sure the storage fix exists with at least nslots slots.
   // Creates "fix BRITTLE_STATE all property/atom i2_brittle_state N",
@@ -43,6 +63,16 @@ class BrittleState {
   bool bind(class LAMMPS *lmp);
 
   static int columns(int nslots) { return 2 + 6 * nslots; }
+  // whether slot s of atom i and slot r of atom j hold the same state: the
+  // same flags, l0 and a0 to round-off (the two copies of a bond across a
+  // periodic boundary see images whose positions differ in the last bits)
+  bool same_slot(int i, int s, int j, int r) const
+  {
+    const double tol = 1e-12;
+    const double dl = l0(i, s) - l0(j, r), da = std::remainder(a0(i, s) - a0(j, r), 6.283185307179586);
+    return flags(i, s) == flags(j, r) && std::fabs(dl) <= tol * std::fabs(l0(i, s)) &&
+        std::fabs(da) <= tol;
+  }
 
   double theta(int i) const { return get_double(row(i)); }
   void set_theta(int i, double v) { put_double(row(i), v); }
