@@ -147,12 +147,14 @@ def run_biaxial(args):
     out = dict(scene="biaxial_static", Ld=L, alpha=args.alpha, aL=args.aL, shift=not args.noshift,
                ruptures=len(recs), first=loads[0], peak_first_n=max(loads),
                kink1_deg=res[0]["kink_deg"], kink2_deg=res[1]["kink_deg"],
+               kink1_ahead_deg=res[0]["kink_ahead_deg"], kink2_ahead_deg=res[1]["kink_ahead_deg"],
                kink1_unit_deg=res[0]["kink_unit_mean_deg"], kink2_unit_deg=res[1]["kink_unit_mean_deg"],
                dir_annulus_x1_deg=res[0].get("dir_annulus_from_x_deg"),
                dir_annulus_x2_deg=res[1].get("dir_annulus_from_x_deg"))
     print(f"biaxial static: first rupture Sigma_y sqrt(L)/K_IC = {loads[0]:.5f}; "
           f"kink over 0.05 L {out['kink1_deg']} / {out['kink2_deg']} deg (upper / lower tip; exact model "
-          "-74.8 / -71.9 in magnitude, MTS -70.53)")
+          f"-74.8 / -71.9 in magnitude, MTS -70.53); from the ruptures ahead of the tips only "
+          f"{out['kink1_ahead_deg']} / {out['kink2_ahead_deg']}")
     with open(os.path.join(args.out, "static.json"), "w") as fh:
         json.dump(out, fh, indent=1)
     return out
@@ -221,8 +223,9 @@ def run_beam(args):
     bs.write_ruptures(path, recs, title="beam static")
     res = crack_path.analyse(crack_path.read_ruptures(path), [tip], 0.15 * L)
     reach = res[0]["reach"]
-    out = dict(scene="beam_static", Ld=L, ruptures=len(recs), first=ratios[0], peak=max(ratios),
-               kink_deg=res[0]["kink_deg"], kink_unit_deg=res[0]["kink_unit_mean_deg"], reach=reach)
+    out = dict(scene="beam_static", Ld=L, tip=args.tip, ruptures=len(recs), first=ratios[0], peak=max(ratios),
+               kink_deg=res[0]["kink_deg"], kink_ahead_deg=res[0]["kink_ahead_deg"],
+               kink_unit_deg=res[0]["kink_unit_mean_deg"], reach=reach)
     print(f"beam static: L/d {L}: {info['disks']} disks, {info['cut']} bonds cut, tip ({info['xc']}, "
           f"{info['ytip']:.4f}); P_first/P_ref = {ratios[0]:.5f} (MODEL.md 6: 1.098, 1.057, 1.084 at "
           f"L/d 22, 44, 88); largest over {len(recs)} ruptures {max(ratios):.5f}; kink over 0.15 L "

@@ -123,13 +123,13 @@ def kink(points, tip, axis_deg, radius, ahead_only=False):
     return signed_angle(ax, m), int(sel.sum())
 
 
-def kink_of_unit_vectors(points, tip, axis_deg, radius):
+def kink_of_unit_vectors(points, tip, axis_deg, radius, ahead_only=False):
     """The same, from the mean of the unit vectors tip -> points (the circular
     mean of their directions), which weighs near and far ruptures alike."""
     ax = _unit(axis_deg)
     v = points - np.asarray(tip[:2])
     dist = np.hypot(v[:, 0], v[:, 1])
-    sel = (dist <= radius) & (v @ ax > 0.0) & (dist > 0.0)
+    sel = (dist <= radius) & ((v @ ax > 0.0) if ahead_only else True) & (dist > 0.0)
     if not np.any(sel):
         return None
     return signed_angle(ax, (v[sel] / dist[sel, None]).mean(axis=0))
