@@ -18,7 +18,9 @@ import argparse
 import json
 import math
 import os
+import resource
 import sys
+import time
 from fractions import Fraction
 
 import numpy as np
@@ -27,6 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 import brittle_static as bs  # noqa: E402
 import crack_path  # noqa: E402
+import references  # noqa: E402
 
 KN = 1.0e4
 NU = 1.0 / 7.0
@@ -83,6 +86,7 @@ def panel(kind, aL, Ld):
     ntop = len(top)
     rec = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), np.ones(len(x), bool), 1,
                   reaction=lambda f: f[dofs(top, 1)].sum() / ntop)
+    panel.size = (len(x), len(lat.bonds))
     return rec[0]["load"] * math.sqrt(L), rec[0], int(gone.sum())
 
 
@@ -232,13 +236,34 @@ def run_beam(args):
           f"{out['kink_deg']} deg (exact model 38.7 at 44, 35.3 at 88; MTS 41.4), crack reach {reach:.2f}")
     with open(os.path.join(args.out, "static.json"), "w") as fh:
         json.dump(out, fh, indent=1)
+    result_line(args, dict(scene="beam", Ld=L, phi=0, particles=info["disks"], bonds=len(lat.bonds),
+                           value=ratios[0] * info["Pref"] / math.sqrt(L),
+                           reference=info["Pref"] / math.sqrt(L), ratio=ratios[0],
+                           kink_deg=out["kink_deg"], ruptures=len(recs)))
     return out
+
+
+def result_line(args, line):
+    """Append the result as the decks' JSON line (brittle/result), with solver
+    static, the wall time and the peak memory of this process."""
+    if not getattr(args, "result", None):
+        return
+    line.update(solver="static", steps=0, ranks=1, transits=0,
+                wall_s=round(time.time() - START, 3),
+                peak_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1),
+                error=line["value"] / line["reference"] - 1.0)
+    with open(args.result, "a") as fh:
+        fh.write(json.dumps(line) + "\n")
+
+
+START = time.time()
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="scene", required=True)
     p = sub.add_parser("panel")
+    p.add_argument("--result", help="append the JSON result line to this file")
     p.add_argument("--kind", choices=("mt", "dent"), default="mt")
     p.add_argument("--aL", default="3/22")
     p.add_argument("--Ld", type=int, default=11)
@@ -251,15 +276,20 @@ def main(argv=None):
     b.add_argument("--out", default=".")
     b.add_argument("--verbose", action="store_true")
     m = sub.add_parser("beam")
+    m.add_argument("--result", help="append the JSON result line to this file")
     m.add_argument("--Ld", type=int, default=22)
     m.add_argument("--ruptures", type=int, default=1)
     m.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
     m.add_argument("--out", default=".")
     args = ap.parse_args(argv)
     if args.scene == "panel":
-        v, rec, ncut = panel(args.kind, float(Fraction(args.aL)), args.Ld)
+        x = float(Fraction(args.aL))
+        v, rec, ncut = panel(args.kind, x, args.Ld)
         print(f"panel static: {args.kind.upper()} {args.aL} L/d {args.Ld}: {ncut} bonds cut, "
               f"Sigma_max sqrt(L)/K_IC = {v:.5f} (first rupture at ({rec['xmid']:.3f}, {rec['ymid']:.3f}))")
+        result_line(args, dict(scene=args.kind, Ld=args.Ld, phi=0, aL=x, particles=panel.size[0],
+                               bonds=panel.size[1], value=v,
+                               reference=references.lefm_panel(args.kind, x)))
     elif args.scene == "beam":
         run_beam(args)
     else:

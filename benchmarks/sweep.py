@@ -143,6 +143,59 @@ def run_one(args, case, transits, workdir):
     return line
 
 
+STATIC = os.path.join(ROOT, "benchmarks", "static_reference.py")
+
+
+def static_cases(cases):
+    """The cases the quasi-static reference solver covers: phi = 0 panels and beam."""
+    return [c for c in cases if c.phi == "0" and c.scene in ("mt", "dent", "beam")]
+
+
+def run_static(args, case, workdir):
+    """One exact quasi-static solve (benchmarks/static_reference.py) of the case:
+    its first-rupture load; the JSON line with wall time and memory of the process."""
+    result = os.path.join(workdir, case.key() + ".static.json")
+    if case.scene == "beam":
+        cmd = [sys.executable, STATIC, "beam", "--Ld", str(case.Ld), "--result", result,
+               "--out", os.path.join(workdir, case.key())]
+    else:
+        cmd = [sys.executable, STATIC, "panel", "--kind", case.scene, "--aL", case.params["aL"],
+               "--Ld", str(case.Ld), "--result", result]
+    start = time.time()
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    if os.waitstatus_to_exitcode(status) != 0 or not os.path.exists(result):
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{out[-3000:]}")
+    with open(result) as f:
+        line = json.loads(f.read().strip().splitlines()[-1])
+    line.update(key=case.key() + "-static", case=case.key(), wall_s=round(time.time() - start, 2),
+                peak_rss_mb=round(usage.ru_maxrss / 1024.0, 1),
+                command=" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c
+                                 for c in cmd if c != result and not c.startswith(workdir)))
+    return line
+
+
+def cmd_run_static(args, cases):
+    path = os.path.join(args.results, "static.jsonl")
+    have = load_runs(path)
+    todo = [c for c in static_cases(cases) if c.key() + "-static" not in have]
+    print(f"quasi-static solver: {len(todo)} cases to do, {args.jobs} at a time", flush=True)
+    workdir = tempfile.mkdtemp(prefix="sweep-static.")
+    start = time.time()
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as pool, open(path, "a") as out:
+        futs = {pool.submit(run_static, args, c, workdir): c for c in todo}
+        for n, fut in enumerate(cf.as_completed(futs), 1):
+            line = fut.result()
+            out.write(json.dumps(line) + "\n")
+            out.flush()
+            print(f"[{n}/{len(todo)}] {line['key']}: value {line['value']:.6f} "
+                  f"{100 * line['error']:+.2f}% vs LEFM, {line['wall_s']:.1f} s, {line['peak_rss_mb']} MB | "
+                  f"elapsed {(time.time() - start) / 60:.1f} min", flush=True)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return 0
+
+
 def reproduce(cmd, deck, deck_rel, result):
     """The command line to repeat a run from the top of the repository."""
     out = []
@@ -182,6 +235,9 @@ class Progress:
 
 def cmd_run(args):
     cases = select(preset(args.preset), args.only)
+    if args.solver == "static":
+        os.makedirs(args.results, exist_ok=True)
+        return cmd_run_static(args, cases)
     runs_path = os.path.join(args.results, "runs.jsonl")
     os.makedirs(args.results, exist_ok=True)
     have = load_runs(runs_path)
@@ -230,21 +286,28 @@ def cmd_import(args):
         for t in c.rates:
             by_key[c.key(t)] = c
     added = 0
-    with open(args.file) as f, open(runs_path, "a") as out:
+    taken = []
+    with open(args.file) as f:
         for line in f:
             r = json.loads(line)
-            if r.get("ranks", 1) != 1 or r.get("contact", "yes") != "yes":
+            # the decks' defaults: line-of-centres contacts, face contacts for the biaxial plate
+            default_contact = "face" if r["scene"] == "biaxial" else "yes"
+            if r.get("ranks", 1) != 1 or r.get("contact", default_contact) != default_contact:
                 continue
             phi = "0" if abs(float(r.get("phi", 0))) < 1e-9 else "PI/6"
             params = {k: r[k] for k in ("aL", "alpha") if r["scene"] == "biaxial" and k in r}
             key = Case(r["scene"], int(r["Ld"]), phi=phi, **params).key(float(r["transits"]))
-            if key not in by_key or key in have:
+            if key not in by_key or (key in have and not args.replace):
                 continue
             r.update(key=key, case=by_key[key].key(), transits=float(r["transits"]),
                      source=os.path.relpath(os.path.abspath(args.file), ROOT))
-            out.write(json.dumps(r) + "\n")
             have[key] = r
+            taken.append(key)
             added += 1
+    # rewrite the results in their order, the taken runs in place of any they replace
+    with open(runs_path, "w") as out:
+        for r in have.values():
+            out.write(json.dumps(r) + "\n")
     print(f"{added} runs taken from {args.file}")
 
 
@@ -272,6 +335,11 @@ def main():
     run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     run.add_argument("--order", choices=["big-first", "small-first"], default="big-first")
     run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    run.add_argument("--solver", choices=["dynamic", "static"], default="dynamic",
+                     help="the decks (dynamic), or the exact quasi-static reference solver "
+                          "(benchmarks/static_reference.py: phi = 0 panels and beam, into static.jsonl)")
+    imp.add_argument("--replace", action="store_true",
+                     help="replace the stored runs of the same cases (e.g. after a deck default changed)")
     args = ap.parse_args()
     args.results = os.path.abspath(args.results)
     return {"run": cmd_run, "list": cmd_list, "import": cmd_import}[args.command](args)
