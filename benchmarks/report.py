@@ -281,6 +281,20 @@ def write_report(rows, every, orders, figs, results, out, static=()):
         L += [f"**{title}**", "", f"![{title}]({rel(f)})", ""]
     L += ["## Reading", ""]
     L += reading(rows)
+    if static:
+        by_ld = collections.defaultdict(list)
+        for r in static:
+            by_ld[r["Ld"]].append(r["wall_s"])
+        dyn = collections.defaultdict(list)
+        for r in rows:
+            if r["phi"] == 0.0 and r["scene"] in ("mt", "dent", "beam"):
+                dyn[r["Ld"]].append(r["wall_s"])
+        L.append("- **quasi-static solver** (the same model's exact solution, section below): "
+                 + ", ".join(f"L/d {Ld}: at most {max(w):.1f} s per case"
+                             + (f" against {sum(dyn[Ld]) / len(dyn[Ld]):.0f} s for the dynamic runs"
+                                if dyn.get(Ld) else "")
+                             for Ld, w in sorted(by_ld.items()))
+                 + "; its error against LEFM is the dynamic runs' limit.")
     L += ["", "As L/d grows the criterion as written tends to a strength about 6% above LEFM "
           "(MODEL.md section 6: middle crack +3.7 to +4.3% at L/d = 88 and +5.0% at 176, double "
           "edge notch +6.8 to +7.3% at 88; the boundary-layer lattice factor alpha = 0.944), so "
