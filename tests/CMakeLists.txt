@@ -143,6 +143,18 @@ guard_case(1.5x_warns_then_stops 1.5
 guard_case(1.02x_diverges 1.02 "ERROR on proc 0: Bond brittle: unstable run at step")
 guard_case(0.98x_completes 0.98 "timestep [0-9.e-]+ exceeds 0.5.*guard: run completed")
 set_tests_properties(stability_guard_0.98x_completes PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+# with bond damping the limit is (sqrt(1 + zeta^2) - zeta) of the undamped one
+# (brittle_timestep.h): sharp as well, at a damping fraction of 0.3 and 0.7
+foreach(damp 0.3 0.7)
+  add_test(NAME stability_guard_damp${damp}_1.02x_diverges
+    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 1.02 -var damp ${damp})
+  add_test(NAME stability_guard_damp${damp}_0.98x_completes
+    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 0.98 -var damp ${damp})
+  set_tests_properties(stability_guard_damp${damp}_1.02x_diverges PROPERTIES LABELS stability
+    PASS_REGULAR_EXPRESSION "ERROR on proc 0: Bond brittle: unstable run at step")
+  set_tests_properties(stability_guard_damp${damp}_0.98x_completes PROPERTIES LABELS stability
+    PASS_REGULAR_EXPRESSION "guard: run completed" FAIL_REGULAR_EXPRESSION "ERROR")
+endforeach()
 add_test(NAME stability_guard_non_finite_names_atom
   COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 0.3 -var inject 1)
 set_tests_properties(stability_guard_non_finite_names_atom PROPERTIES LABELS stability

@@ -107,3 +107,39 @@ TEST(Timestep, CriticalStepOfVelocityVerlet)
   EXPECT_TRUE(std::isinf(critical_step(0.0)));  // no stiffness, no limit
   EXPECT_DOUBLE_EQ(disc_inertia(2.0, 0.5), 0.25);
 }
+
+// One damped mode, m x'' = -k x - c v, integrated as LAMMPS's velocity
+// Verlet does it (the force at step n+1 sees the half-step velocity):
+// the spectral radius of the step's amplification matrix crosses 1 at the
+// damped critical step of brittle_timestep.h, for any damping ratio.
+namespace {
+double amplification_radius(double w, double c, double dt)
+{
+  Eigen::Matrix3d A;    // state (x, v, v at the previous half step)
+  for (int j = 0; j < 3; j++) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[j] = 1.0;
+    const double x = e[0], v = e[1], w_half = e[2];
+    const double vh = v + 0.5 * dt * (-w * w * x - c * w_half);
+    const double xp = x + dt * vh;
+    const double vp = vh + 0.5 * dt * (-w * w * xp - c * vh);
+    A.col(j) << xp, vp, vh;
+  }
+  return A.eigenvalues().cwiseAbs().maxCoeff();
+}
+}    // namespace
+
+TEST(Timestep, DampedCriticalStepIsTheStabilityLimitOfTheScheme)
+{
+  for (double zeta : {0.0, 0.05, 0.3, 0.7, 1.0, 2.0}) {
+    const double w = 3.0, c = 2.0 * zeta * w;
+    const double dt = critical_step(w * w, c);
+    EXPECT_LE(amplification_radius(w, c, 0.999 * dt), 1.0 + 1e-9) << "zeta " << zeta;
+    EXPECT_GT(amplification_radius(w, c, 1.001 * dt), 1.0 + 1e-6) << "zeta " << zeta;
+  }
+  // a disk's two modes: the damping rates add like the stiffnesses
+  DiskFrequencies d;
+  d.add_bond(4.0, 0.0, 1.0, 1.0, 0.5, 0.4, 0.0);
+  EXPECT_DOUBLE_EQ(d.dt_trans(), critical_step(4.0, 0.4));
+  EXPECT_TRUE(std::isinf(d.dt_rot()));
+}

@@ -635,11 +635,12 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
 {
   state.bind(lmp);
   struct {
-    double w2;
+    double dt;
     int rank;
-  } mine = {0.0, comm->me}, top;
-  double trans2 = 0.0, rot2 = 0.0;
+  } mine = {INFINITY, comm->me}, top;
+  double dts[2] = {INFINITY, INFINITY};
   tagint atom_top = 0;
+  const double *rmass = atom->rmass;
   for (int k = 0; k < atom->nlocal; k++) {
     DiskFrequencies w;
     for (int m = 0; m < atom->num_bond[k]; m++) {
@@ -650,20 +651,29 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
       const ContactStiffness c = bond_stiffness(type, l0);
       const bool broken = s >= 0 && (state.flags(k, s) & BrittleState::BROKEN);
       if (broken && (state.flags(k, s) & BrittleState::NO_CONTACT)) continue;
-      w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, atom->rmass[k], atom->radius[k]);
+      // the dampers of compute(), with the partner's mass if it is here
+      double cn = 0.0, ct = 0.0;
+      if (damping[type] > 0.0) {
+        const int j = atom->map(atom->bond_atom[k][m]);
+        const double mj = j >= 0 ? rmass[j] : rmass[k];
+        const double mred = rmass[k] * mj / (rmass[k] + mj);
+        cn = 2.0 * damping[type] * std::sqrt(mred * c.kn);
+        ct = broken ? 0.0 : cn * tangential_ratio[type];
+      }
+      w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, rmass[k], atom->radius[k], cn, ct);
     }
-    if (w.max2() > mine.w2) {
-      mine.w2 = w.max2();
-      trans2 = w.trans2;
-      rot2 = w.rot2;
+    if (w.dt() < mine.dt) {
+      mine.dt = w.dt();
+      dts[0] = w.dt_trans();
+      dts[1] = w.dt_rot();
       atom_top = atom->tag[k];
     }
   }
-  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  double send[3] = {trans2, rot2, (double) atom_top}, recv[3];
+  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double send[3] = {dts[0], dts[1], (double) atom_top}, recv[3];
   if (comm->me == top.rank) std::memcpy(recv, send, sizeof(send));
   MPI_Bcast(recv, 3, MPI_DOUBLE, top.rank, world);
-  return {critical_step(recv[0]), critical_step(recv[1]), (tagint) recv[2]};
+  return {recv[0], recv[1], (tagint) recv[2]};
 }
 
 void BondBrittle::report_timestep()
