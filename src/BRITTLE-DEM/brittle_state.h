@@ -20,6 +20,7 @@
 #include "lmptype.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -70,8 +71,10 @@ class BrittleState {
   {
     const double tol = 1e-12;
     const double dl = l0(i, s) - l0(j, r), da = std::remainder(a0(i, s) - a0(j, r), 6.283185307179586);
-    return flags(i, s) == flags(j, r) && std::fabs(dl) <= tol * std::fabs(l0(i, s)) &&
-        std::fabs(da) <= tol;
+    // a face angle is quantised from each copy's own a0: one step apart at most
+    const int fi = flags(i, s), fj = flags(j, r), low = (1 << FACE_SHIFT) - 1;
+    const bool same_flags = (fi & low) == (fj & low) && std::abs((fi >> FACE_SHIFT) - (fj >> FACE_SHIFT)) <= 1;
+    return same_flags && std::fabs(dl) <= tol * std::fabs(l0(i, s)) && std::fabs(da) <= tol;
   }
 
   double theta(int i) const { return get_double(row(i)); }
