@@ -291,6 +291,8 @@ def cmd_import(args):
         for line in f:
             r = json.loads(line)
             # the decks' defaults: line-of-centres contacts, face contacts for the biaxial plate
+            if args.scene and r["scene"] != args.scene:
+                continue
             default_contact = "face" if r["scene"] == "biaxial" else "yes"
             if r.get("ranks", 1) != 1 or r.get("contact", default_contact) != default_contact:
                 continue
@@ -338,6 +340,7 @@ def main():
     run.add_argument("--solver", choices=["dynamic", "static"], default="dynamic",
                      help="the decks (dynamic), or the exact quasi-static reference solver "
                           "(benchmarks/static_reference.py: phi = 0 panels and beam, into static.jsonl)")
+    imp.add_argument("--scene", help="take only this scene's lines")
     imp.add_argument("--replace", action="store_true",
                      help="replace the stored runs of the same cases (e.g. after a deck default changed)")
     args = ap.parse_args()
