@@ -40,7 +40,7 @@ TEST(FaceContact, LoadsAreExactDerivativesOfTheEnergy)
     const FaceKinematics f = face_kinematics(q.xj - q.xi, q.yj - q.yi, l0, a0, psi, q.thi, q.thj);
     if (f.g >= -1e-4) continue;    // away from the kink of U at g = 0
     closed++;
-    const FaceLoads L = face_loads(f, kn * f.g);
+    const ContactLoads L = face_loads(f, kn * f.g);
     const double analytic[6] = {L.fx, L.fy, -L.fx, -L.fy, L.torque, L.torque};
     double *dof[6] = {&q.xi, &q.yi, &q.xj, &q.yj, &q.thi, &q.thj};
     const double h = 1e-7;
@@ -108,7 +108,7 @@ TEST(FaceContact, SlidingAlongTheFaceIsFreeClosingIsResisted)
   const double close = -0.01;
   const FaceKinematics f = face_kinematics(l0 + close * nx, close * ny, l0, a0, psi, 0.0, 0.0);
   EXPECT_NEAR(f.g, close, 1e-15);
-  const FaceLoads L = face_loads(f, 1.0e4 * f.g);
+  const ContactLoads L = face_loads(f, 1.0e4 * f.g);
   // i is pushed back along -n, away from j
   EXPECT_NEAR(L.fx, 1.0e4 * close * nx, 1e-9);
   EXPECT_NEAR(L.fy, 1.0e4 * close * ny, 1e-9);

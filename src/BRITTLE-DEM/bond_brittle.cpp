@@ -50,11 +50,8 @@ void BondBrittle::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   state.bind(lmp);
 
-  double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   double **omega = atom->omega;
-  double **torque = atom->torque;
   const double *rmass = atom->rmass;
   const tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
@@ -104,9 +101,8 @@ void BondBrittle::compute(int eflag, int vflag)
     ContactRates r{0.0, 0.0};
     if (damping[type] > 0.0) {
       r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
-      const double mred = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       // 2 Z sqrt(m* k) in each direction: sqrt(kt) = sqrt(kn) sqrt(kt/kn)
-      const double cn = 2.0 * damping[type] * std::sqrt(mred * c.kn);
+      const double cn = normal_damper(type, rmass[i], rmass[j], c.kn);
       N += cn * r.dn_dot;
       if (!broken) T += cn * tangential_ratio[type] * r.dt_dot;
     }
@@ -120,19 +116,7 @@ void BondBrittle::compute(int eflag, int vflag)
       power += 0.5 * ((i < nlocal) + (j < nlocal)) *
           ((N - c.kn * k.dn) * r.dn_dot + (broken ? 0.0 : T - c.kt * k.dt) * r.dt_dot);
 
-    const ContactLoads L = contact_loads(k, l0, N, T);
-    if (i < nlocal) {
-      f[i][0] += L.fx;
-      f[i][1] += L.fy;
-      torque[i][2] += L.torque;
-    }
-    if (j < nlocal) {
-      f[j][0] -= L.fx;
-      f[j][1] -= L.fy;
-      torque[j][2] += L.torque;
-    }
-    if (evflag)
-      tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
+    apply_loads(contact_loads(k, l0, N, T), i, j, nlocal, ebond);
   }
   if (count_dissipation) {
     double all = 0.0;
@@ -176,25 +160,10 @@ double BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, i
     double **v = atom->v, **omega = atom->omega;
     const double *rmass = atom->rmass;
     rate = face_gap_rate(fk, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
-    const double mred = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-    G += 2.0 * damping[type] * std::sqrt(mred * b.c.kn) * rate;
+    G += normal_damper(type, rmass[i], rmass[j], b.c.kn) * rate;
   }
   G = std::min(G, 0.0);
-  const FaceLoads L = face_loads(fk, G);
-  double **f = atom->f, **torque = atom->torque, **x = atom->x;
-  if (i < nlocal) {
-    f[i][0] += L.fx;
-    f[i][1] += L.fy;
-    torque[i][2] += L.torque;
-  }
-  if (j < nlocal) {
-    f[j][0] -= L.fx;
-    f[j][1] -= L.fy;
-    torque[j][2] += L.torque;
-  }
-  if (evflag)
-    tally(i, j, nlocal, 0.5 * b.c.kn * fk.g * fk.g, L.fx, L.fy, x[i][0] - x[j][0],
-          x[i][1] - x[j][1]);
+  apply_loads(face_loads(fk, G), i, j, nlocal, 0.5 * b.c.kn * fk.g * fk.g);
   return 0.5 * ((i < nlocal) + (j < nlocal)) * (G - b.c.kn * fk.g) * rate;
 }
 
@@ -255,11 +224,10 @@ bool BondBrittle::cut_face(int k, int b, double nx, double ny)
   const tagint *tag = atom->tag;
   const int s = state.find(k, tag[b]);
   if (s < 0) return false;
-  // psi for the bond's orientation, from the smaller tag, like its a0
-  const bool k_first = tag[k] < tag[b];
-  const double sgn = k_first ? 1.0 : -1.0;
-  const double psi = face_angle(sgn * nx, sgn * ny, state.a0(k, s),
-                                0.5 * (state.theta(k) + state.theta(b)));
+  // psi against the bond's a0 (from the smaller tag); face_angle() turns
+  // the normal to point along the bond, so its sign does not matter
+  const double psi =
+      face_angle(nx, ny, state.a0(k, s), 0.5 * (state.theta(k) + state.theta(b)));
   const int keep = state.flags(k, s) & (BrittleState::NO_CONTACT | BrittleState::DROPPED);
   state.set_flags(k, s, keep | BrittleState::BROKEN | BrittleState::face_flags(psi));
   return true;
@@ -324,6 +292,23 @@ void BondBrittle::collect_stale_slots()
    energy and virial; forces are not central, so the virial is tallied
    per component (symmetrised: the Cauchy stress)
 ------------------------------------------------------------------------- */
+
+// the loads of one bond on its owned ends, and their energy and virial
+void BondBrittle::apply_loads(const ContactLoads &L, int i, int j, int nlocal, double ebond)
+{
+  double **f = atom->f, **torque = atom->torque, **x = atom->x;
+  if (i < nlocal) {
+    f[i][0] += L.fx;
+    f[i][1] += L.fy;
+    torque[i][2] += L.torque;
+  }
+  if (j < nlocal) {
+    f[j][0] -= L.fx;
+    f[j][1] -= L.fy;
+    torque[j][2] += L.torque;
+  }
+  if (evflag) tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
+}
 
 void BondBrittle::tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,
                         double dely)
@@ -655,9 +640,7 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
       double cn = 0.0, ct = 0.0;
       if (damping[type] > 0.0) {
         const int j = atom->map(atom->bond_atom[k][m]);
-        const double mj = j >= 0 ? rmass[j] : rmass[k];
-        const double mred = rmass[k] * mj / (rmass[k] + mj);
-        cn = 2.0 * damping[type] * std::sqrt(mred * c.kn);
+        cn = normal_damper(type, rmass[k], j >= 0 ? rmass[j] : rmass[k], c.kn);
         ct = broken ? 0.0 : cn * tangential_ratio[type];
       }
       w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, rmass[k], atom->radius[k], cn, ct);

@@ -140,6 +140,12 @@ class BondBrittle : public Bond {
   void collect_stale_slots();
   void tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,
              double dely);
+  void apply_loads(const BrittleDEM::ContactLoads &L, int i, int j, int nlocal, double ebond);
+  // the normal damper 2 Z sqrt(m* kn) of a bond of this type between masses mi, mj
+  double normal_damper(int type, double mi, double mj, double kn) const
+  {
+    return 2.0 * damping[type] * std::sqrt(mi * mj / (mi + mj) * kn);
+  }
   // the loads of a closed face contact; returns the dampers' power
   double apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal);
   double present_length(int k, int m);

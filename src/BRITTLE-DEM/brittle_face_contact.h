@@ -56,12 +56,7 @@ inline double face_gap_rate(const FaceKinematics &f, double dvx, double dvy, dou
 // Loads of the normal force G = dU/dg (< 0 pushes the faces apart): the
 // force on i is G n, on j -G n; the torque on each disk is -G lever / 2
 // (they balance the moment of the pair of forces).
-struct FaceLoads {
-  double fx, fy;    // force on i; the force on j is its opposite
-  double torque;    // torque on i and, equal, on j
-};
-
-inline FaceLoads face_loads(const FaceKinematics &f, double G)
+inline ContactLoads face_loads(const FaceKinematics &f, double G)
 {
   return {G * f.nx, G * f.ny, -0.5 * G * f.lever};
 }
