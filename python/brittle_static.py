@@ -139,6 +139,14 @@ class Solver:
         return dn, dt, np.where(alive, self.kn * dn, 0.0), np.where(alive, self.kt * dt, 0.0)
 
 
+def pair_samples(lat, pairs, dn, dt, N, T):
+    """The two bonds of each pair as BondSample rows (ex, ey, N, T, dn, dt), seen from its disk."""
+    out = []
+    for b, sg in ((pairs[:, 1].astype(int), pairs[:, 2]), (pairs[:, 3].astype(int), pairs[:, 4])):
+        out.append(np.column_stack([sg * lat.e[b, 0], sg * lat.e[b, 1], N[b], T[b], dn[b], dt[b]]))
+    return out
+
+
 def grow(solver, criterion, evaluated, nruptures, kic=1.0, reaction=None, on_rupture=None):
     """Grow the crack rupture by rupture. evaluated: mask of the disks whose
     pairs are checked. reaction(f) -> the load measure from the nodal forces
@@ -153,9 +161,7 @@ def grow(solver, criterion, evaluated, nruptures, kic=1.0, reaction=None, on_rup
         u, f = solver.solve()
         dn, dt, N, T = solver.bond_response(u)
         use = checked & solver.alive[bi] & solver.alive[bj]
-        si6 = np.column_stack([si * lat.e[bi, 0], si * lat.e[bi, 1], N[bi], T[bi], dn[bi], dt[bi]])
-        sj6 = np.column_stack([sj * lat.e[bj, 0], sj * lat.e[bj, 1], N[bj], T[bj], dn[bj], dt[bj]])
-        K = np.where(use, criterion.ktt(si6, sj6), 0.0)
+        K = np.where(use, criterion.ktt(*pair_samples(lat, P, dn, dt, N, T)), 0.0)
         p = int(np.argmax(K))
         if K[p] <= 0.0:
             break

@@ -53,9 +53,7 @@ def patch():
         P = lat.pairs
         k = P[:, 0].astype(int)
         use = np.isin(k, interior)
-        bi, si, bj, sj = P[use, 1].astype(int), P[use, 2], P[use, 3].astype(int), P[use, 4]
-        si6 = np.column_stack([si * lat.e[bi, 0], si * lat.e[bi, 1], N[bi], T[bi], dn[bi], dt[bi]])
-        sj6 = np.column_stack([sj * lat.e[bj, 0], sj * lat.e[bj, 1], N[bj], T[bj], dn[bj], dt[bj]])
+        si6, sj6 = bs.pair_samples(lat, P[use], dn, dt, N, T)
         ktt = crit.ktt(si6, sj6)
         # s_I is the principal stress whose axis is within 45 deg of the pair bisector
         n = (si6[:, :2] + sj6[:, :2]) / math.sqrt(3.0)
