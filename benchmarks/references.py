@@ -26,3 +26,16 @@ def lefm_panel(scene, x):
         return math.sqrt(math.cos(math.pi * x)) / (math.sqrt(math.pi * x) * (1 - 0.1 * x ** 2 + 0.96 * x ** 4))
     return math.sqrt(1 - 2 * x) / (math.sqrt(math.pi * x) * (1.122 - 1.122 * x - 0.82 * x ** 2
                                                             + 3.768 * x ** 3 - 3.04 * x ** 4))
+
+
+def beam_mts(m=0.1875, v=0.625):
+    """MODEL.md 5.2 and 4: the beam's MTS peak load and kink. m = M/(P L) and
+    v = V/P at the crack section (the nominal geometry: 0.1875, 0.625; other
+    values: a built lattice's crack and load positions, the same a/L = 0.5).
+    Returns (P_ref / (K_IC sqrt(L)), the MTS kink in degrees)."""
+    kI = 8.76 * m * math.sqrt(math.pi * 0.5)
+    kII = 1.39 * v * math.sqrt(math.pi * 0.5)
+    rr = math.hypot(kI, 3.0 * kII)
+    th0 = math.asin(kII / rr) - math.acos(kI / rr)
+    ktt = math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
+    return 1.0 / ktt, math.degrees(th0)

@@ -196,7 +196,7 @@ def figure_cost(rows, path, static=()):
     plt.close(fig)
 
 
-def figure_beam(rows, path):
+def figure_beam(rows, path, static=()):
     pts = sorted((r["Ld"], r["value"] / r["reference"]) for r in rows
                  if r["scene"] == "beam" and r["phi"] == 0.0)
     firsts = sorted((r["Ld"], r["first"] / r["reference"]) for r in rows
@@ -206,8 +206,11 @@ def figure_beam(rows, path):
     fig, ax = plt.subplots(figsize=(5.5, 4))
     ax.plot(*zip(*pts), "o-", label="BRITTLE-DEM, peak (rate-extrapolated)")
     ax.plot(*zip(*firsts), "o:", label="BRITTLE-DEM, first rupture")
+    own = sorted((r["Ld"], r["ratio"]) for r in static if r["scene"] == "beam")
+    if own:
+        ax.plot(*zip(*own), "s--", mfc="none", label="exact model, first rupture (quasi-static solver)")
     ex = sorted(sweep.EXACT_BEAM.items())
-    ax.plot(*zip(*ex), "s--", mfc="none", label="exact model, first rupture (MODEL 6)")
+    ax.plot(*zip(*ex), "x", color="grey", label="MODEL 6 (its tips: lean away at L/d 22, 44)")
     ax.plot([22, 44, 88], [0.90, 0.95, 0.98], "^:", label="paper")
     ax.axhline(1.0, color="k", lw=1)
     ax.set_xscale("log", base=2)
@@ -378,7 +381,7 @@ def main():
     figure_cost(rows, f, static)
     figs.append(("|error| against wall time", f))
     f = os.path.join(figdir, "beam.png")
-    if figure_beam(rows, f):
+    if figure_beam(rows, f, static):
         figs.append(("Beam P_max/P_ref against L/d", f))
     with open(os.path.join(results, "cases.jsonl"), "w") as fc:
         for r in rows:

@@ -170,34 +170,63 @@ def lround(v):
     return math.floor(v + 0.5)
 
 
-def beam(Ld, tip="gap"):
-    """in.beam's phi = 0 beam (tip gap or row). Returns (solver, lattice, evaluated,
-    reaction, tip, info); the load is P per unit load-point displacement."""
-    L = Ld
+def beam_lattice(L, rot):
+    """in.beam's disks: phi = 0 rows (x = i + (j mod 2)/2) or phi = pi/6 columns
+    (x = k sqrt3/2, y = m + (k mod 2)/2), x in [-0.1 L, 2.1 L], over the same height."""
     ny = lround(L / ROW) + 1
+    hc = (ny - 1) * ROW
     pts = []
-    for j in range(ny):
-        off = 0.5 * (j % 2)
-        i0, i1 = math.ceil(-0.1 * L - 1e-6 - off), math.floor(2.1 * L + 1e-6 - off)
-        pts += [(i + off, j * ROW) for i in range(i0, i1 + 1)]
-    x = np.array(pts)
-    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
-    ymin, ymax = x[:, 1].min(), x[:, 1].max()
-    offt = ((ny - 1) % 2) * 0.5
-    xs1, xs2 = 0.0, float(lround(2.0 * L))
-    xP = lround(0.75 * L - offt) + offt
-    xc = math.floor(0.6 * L) / 2.0 + 0.25
+    if not rot:
+        for j in range(ny):
+            off = 0.5 * (j % 2)
+            i0, i1 = math.ceil(-0.1 * L - 1e-6 - off), math.floor(2.1 * L + 1e-6 - off)
+            pts += [(i + off, j * ROW) for i in range(i0, i1 + 1)]
+    else:
+        for k in range(math.ceil((-0.1 * L - 1e-6) / ROW), math.floor((2.1 * L + 1e-6) / ROW) + 1):
+            off = 0.5 * (k % 2)
+            pts += [(k * ROW, m + off) for m in range(-1, int(hc) + 2) if -0.25 <= m + off <= hc + 0.25]
+    return np.array(pts), ny
+
+
+def beam_tip(L, rot, ny, tip, lean):
+    """in.beam's crack line x_c and tip height: the tip is the same lattice
+    configuration at every L/d (tip gap|row, lean load|away; see the deck)."""
+    want = 0.25 if lean == "load" else 0.75
+    if rot:
+        off = 0.5 * (lround(0.3 * L / ROW - 0.5) % 2)
+        xc = (lround(0.3 * L / ROW - 0.5) + 0.5) * ROW
+        s6 = 0.25 + want
+        return xc, math.ceil(0.5 * L - off - s6 - 0.5) + off + s6
+    xc0 = math.floor(0.6 * L) / 2.0 + 0.25
     q = math.sqrt(3.0) / 4.0
     if tip == "gap":
         nlast = 2 * lround((0.5 * L / q - 1.5) / 2) + 1
     else:
         nlast = 2 * lround((0.5 * L / q - 0.5) / 2)
-    ytip = (nlast + 0.5) * q
-    bottom, topb = x[:, 1] <= ymin + 0.3, x[:, 1] >= ymax - 0.3
-    sup1 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 1.2))
-    sup2 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs2) <= 1.2))
+    # the tip's row-gap bond, from row nlast // 2 up, rises towards +x (the load) where
+    # x_c - (that row's offset) = 1/4 mod 1; otherwise x_c moves by d/2 towards 0.3 L
+    xg = xc0 - 0.5 * ((nlast // 2) % 2)
+    xc = xc0 + (0.5 - (0.3 * L < xc0)) * (abs(xg - math.floor(xg) - want) > 0.1)
+    return xc, (nlast + 0.5) * q
+
+
+def beam(Ld, tip="gap", lean="load", rot=False):
+    """in.beam's beam (phi = 0 or, rot, pi/6). Returns (solver, lattice, evaluated,
+    reaction, tip, info); the load is P per unit load-point displacement."""
+    L = Ld
+    x, ny = beam_lattice(L, rot)
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    ymin, ymax = x[:, 1].min(), x[:, 1].max()
+    colw, band = (ROW, 0.8) if rot else (1.0, 0.3)
+    offt = 0.0 if rot else ((ny - 1) % 2) * 0.5
+    xs1, xs2 = 0.0, lround(2.0 * L / colw) * colw
+    xP = (lround(0.75 * L / colw) * colw) if rot else (lround(0.75 * L - offt) + offt)
+    xc, ytip = beam_tip(L, rot, ny, tip, lean)
+    bottom, topb = x[:, 1] <= ymin + band, x[:, 1] >= ymax - band
+    sup1 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 1.2 * colw))
+    sup2 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs2) <= 1.2 * colw))
     pin = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 0.1))
-    load = np.flatnonzero(topb & (np.abs(x[:, 0] - xP) <= 1.2))
+    load = np.flatnonzero(topb & (np.abs(x[:, 0] - xP) <= 1.2 * colw))
     assert (len(sup1), len(sup2), len(load), len(pin)) == (3, 3, 3, 1)
     sup = np.concatenate([sup1, sup2])
     fixed = np.concatenate([dofs(sup, 1), dofs(pin, 0), dofs(load, 1)])
@@ -208,38 +237,41 @@ def beam(Ld, tip="gap"):
     near = np.zeros(len(x), bool)
     for cx, grp in ((xs1, sup1), (xs2, sup2), (xP, load)):
         near |= np.hypot(x[:, 0] - cx, x[:, 1] - x[grp, 1].mean()) <= rex
-    kI = 8.76 * 0.1875 * math.sqrt(math.pi * 0.5)
-    kII = 1.39 * 0.625 * math.sqrt(math.pi * 0.5)
-    rr = math.hypot(kI, 3.0 * kII)
-    th0 = math.asin(kII / rr) - math.acos(kI / rr)
-    ktt = math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
-    info = dict(disks=len(x), cut=ncut, xc=xc, ytip=ytip, Pref=math.sqrt(L) / ktt)
+    vr = (xs2 - xP) / (xs2 - xs1)
+    info = dict(disks=len(x), cut=ncut, xc=xc, ytip=ytip, Pref=math.sqrt(L) * references.beam_mts()[0],
+                Pref_built=math.sqrt(L) * references.beam_mts((xc - xs1) * vr / L, vr)[0])
     return s, lat, ~near, (lambda f: -f[dofs(load, 1)].sum()), (xc, ytip, 90.0), info
 
 
 def run_beam(args):
-    s, lat, crit, reaction, tip, info = beam(args.Ld, args.tip)
+    rot = args.phi.upper() in ("PI/6", "0.523599")
+    s, lat, crit, reaction, tip, info = beam(args.Ld, args.tip, args.lean, rot)
     L = args.Ld
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures, reaction=reaction)
     ratios = [r["load"] / info["Pref"] for r in recs]
+    built = recs[0]["load"] / info["Pref_built"]
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.out, "ruptures_static.txt")
     bs.write_ruptures(path, recs, title="beam static")
     res = crack_path.analyse(crack_path.read_ruptures(path), [tip], 0.15 * L)
     reach = res[0]["reach"]
-    out = dict(scene="beam_static", Ld=L, tip=args.tip, ruptures=len(recs), first=ratios[0], peak=max(ratios),
-               kink_deg=res[0]["kink_deg"], kink_ahead_deg=res[0]["kink_ahead_deg"],
+    phi = math.pi / 6 if rot else 0.0
+    out = dict(scene="beam_static", Ld=L, phi=round(phi, 6), tip=args.tip, lean=args.lean,
+               xc=info["xc"], ytip=info["ytip"], ruptures=len(recs), first=ratios[0], first_built=built,
+               peak=max(ratios), kink_deg=res[0]["kink_deg"], kink_ahead_deg=res[0]["kink_ahead_deg"],
                kink_unit_deg=res[0]["kink_unit_mean_deg"], reach=reach)
-    print(f"beam static: L/d {L}: {info['disks']} disks, {info['cut']} bonds cut, tip ({info['xc']}, "
-          f"{info['ytip']:.4f}); P_first/P_ref = {ratios[0]:.5f} (MODEL.md 6: 1.098, 1.057, 1.084 at "
-          f"L/d 22, 44, 88); largest over {len(recs)} ruptures {max(ratios):.5f}; kink over 0.15 L "
-          f"{out['kink_deg']} deg (exact model 38.7 at 44, 35.3 at 88; MTS 41.4), crack reach {reach:.2f}")
+    print(f"beam static: L/d {L} phi {phi:.4f}: {info['disks']} disks, {info['cut']} bonds cut, tip "
+          f"({info['xc']:.4f}, {info['ytip']:.4f}); P_first/P_ref = {ratios[0]:.5f} (MODEL.md 6, phi 0: "
+          f"1.098, 1.057, 1.084 at L/d 22, 44, 88), {built:.5f} against the reference of the built crack "
+          f"and load positions; largest over {len(recs)} ruptures {max(ratios):.5f}; kink over 0.15 L "
+          f"{out['kink_deg']} deg (exact model, phi 0: 38.7 at 44, 35.3 at 88; MTS 41.4), crack reach {reach:.2f}")
     with open(os.path.join(args.out, "static.json"), "w") as fh:
         json.dump(out, fh, indent=1)
-    result_line(args, dict(scene="beam", Ld=L, phi=0, particles=info["disks"], bonds=len(lat.bonds),
+    result_line(args, dict(scene="beam", Ld=L, phi=round(phi, 6), particles=info["disks"], bonds=len(lat.bonds),
                            value=ratios[0] * info["Pref"] / math.sqrt(L),
-                           reference=info["Pref"] / math.sqrt(L), ratio=ratios[0],
-                           kink_deg=out["kink_deg"], ruptures=len(recs)))
+                           reference=info["Pref"] / math.sqrt(L), ratio=ratios[0], ratio_built=built,
+                           kink_deg=out["kink_deg"] if reach >= 0.15 * L else None,    # the path must span 0.15 L
+                           ruptures=len(recs), tip=args.tip, lean=args.lean))
     return out
 
 
@@ -280,6 +312,8 @@ def main(argv=None):
     m.add_argument("--Ld", type=int, default=22)
     m.add_argument("--ruptures", type=int, default=1)
     m.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
+    m.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
+    m.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi")
     m.add_argument("--out", default=".")
     args = ap.parse_args(argv)
     if args.scene == "panel":

@@ -29,7 +29,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "sweep")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from references import AL, EXACT, EXACT_BEAM    # noqa: E402
+from references import AL, EXACT, EXACT_BEAM    # noqa: E402,F401
 
 # each scene: its deck and the variables that select it
 SCENES = {
@@ -59,8 +59,8 @@ class Case:
         if self.scene in ("mt", "dent") and self.params.get("aL") in AL:
             table = EXACT.get((self.scene, self.Ld))
             return table[AL.index(self.params["aL"])] if table else None
-        if self.scene == "beam":
-            return EXACT_BEAM.get(self.Ld)
+        # the beam: MODEL.md 6's values are for tips that differ from in.beam's (lean load) at
+        # L/d 22 and 44; its exact value is the quasi-static solver's (static.jsonl)
         return None
 
     def cost(self):

@@ -142,17 +142,19 @@ def last_json(path):
 
 
 def test_beam(launcher, src):
-    """L/d 22: the dynamic runs at two rates (40 and 80 transits) extrapolate to the model's own
-    quasi-static first-rupture load (static mode of the same deck), within 1%;
-    that load is within the LEFM band of the issue (+/- 12%); the crack kinks
-    towards the load (negative angle) by 20-60 degrees."""
+    """L/d 22, lean away (MODEL.md 6's tip at this size): the dynamic runs at two rates
+    (40 and 80 transits) extrapolate to the model's own quasi-static first-rupture
+    load (static mode of the same deck), within 1%; that load is within the LEFM
+    band of the issue (+/- 12%); the crack kinks towards the load (negative angle)
+    by 20-60 degrees."""
     deck = os.path.join(src, "examples", "beam", "in.beam")
     tool = os.path.join(src, "python", "crack_path.py")
     with tempfile.TemporaryDirectory() as d:
         res = os.path.join(d, "r.jsonl")
         for T in (40, 80):
-            lmp(launcher, deck, d, ("Ld", 22), ("transits", T), ("tool", tool), ("result", res), ("dump", "no"))
-        lmp(launcher, deck, d, ("Ld", 22), ("mode", "static"), ("result", res))
+            lmp(launcher, deck, d, ("Ld", 22), ("lean", "away"), ("transits", T), ("tool", tool), ("result", res),
+                ("dump", "no"))
+        lmp(launcher, deck, d, ("Ld", 22), ("lean", "away"), ("mode", "static"), ("result", res))
         lines = [json.loads(x) for x in open(res).read().split("\n") if x.strip()]
         fast, slow, static = lines
         ext = 2 * slow["ratio_first"] - fast["ratio_first"]

@@ -87,8 +87,9 @@ def panels():
 
 
 def beam():
-    """MODEL.md 6: P_first/P_ref = 1.098 at L/d 22 (3 decimals)."""
-    s, lat, crit, reaction, tip, info = sr.beam(22)
+    """MODEL.md 6: P_first/P_ref = 1.098 at L/d 22 (3 decimals); its tip is in.beam's
+    lean away at that size (the plain rule's tip; README.md of examples/beam)."""
+    s, lat, crit, reaction, tip, info = sr.beam(22, lean="away")
     rec = bs.grow(s, bs.Criterion(1.0, 1.0, sr.E, sr.NU), crit, 1, reaction=reaction)
     ratio = rec[0]["load"] / info["Pref"]
     check("beam L/d 22 first rupture", abs(ratio - 1.098) <= 6e-4,
