@@ -290,10 +290,11 @@ def cmd_import(args):
     with open(args.file) as f:
         for line in f:
             r = json.loads(line)
-            # the decks' defaults: line-of-centres contacts, face contacts for the biaxial plate
+            # the decks' defaults: line-of-centres contacts; the biaxial plate: auto (face contacts
+            # on a compressed pre-crack)
             if args.scene and r["scene"] != args.scene:
                 continue
-            default_contact = "face" if r["scene"] == "biaxial" else "yes"
+            default_contact = "auto" if r["scene"] == "biaxial" else "yes"
             if r.get("ranks", 1) != 1 or r.get("contact", default_contact) != default_contact:
                 continue
             phi = "0" if abs(float(r.get("phi", 0))) < 1e-9 else "PI/6"

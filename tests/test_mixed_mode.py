@@ -198,6 +198,15 @@ def test_biaxial_faces(launcher, src):
     check(f["ftension"] == 0.0, "face contacts: no tension across the crack")
     check(f["overlap"] < 0.2 * n["overlap"] and f["overlap"] < 0.01,
           "face contacts keep the faces from interpenetrating")
+    # the default, contact auto: face contacts where the far field presses the faces
+    # together (Sratio -6 here), none at pure shear (Sratio -tan^2 alpha = -3) or in tension
+    with tempfile.TemporaryDirectory() as d:
+        for R, want in ((-6, "face"), (0, "no"), (-2, "no")):
+            res = os.path.join(d, f"auto{R}.jsonl")
+            lmp(launcher, deck, d, ("Ld", 22), ("Sratio", R), ("kinktool", "no"), ("dump", "no"),
+                ("result", res), ("transits", 20), ("strain", 0.5))
+            got = last_json(res)["crack_contact"]
+            check(got == want, f"contact auto at Sratio {R}: the pre-crack's contact is {got} (want {want})")
 
 
 if __name__ == "__main__":
