@@ -34,10 +34,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOOL = os.path.join(ROOT, "python", "crack_path.py")
 DECKS = {"beam": os.path.join(ROOT, "examples", "beam", "in.beam"),
          "biaxial": os.path.join(ROOT, "examples", "biaxial", "in.biaxial")}
-# MODEL.md section 6: exact quasi-static first-rupture load P_first/P_ref (beam, phi 0)
-EXACT_BEAM = {22: 1.098, 44: 1.057, 88: 1.084}
 sys.path.insert(0, os.path.join(ROOT, "python"))
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 import crack_path  # noqa: E402
+import references  # noqa: E402
 
 
 def run(launcher, scene, Ld, phi, transits, extra, keep, ranks):
@@ -133,7 +133,8 @@ def main():
                     ratio_first_fast=fast["ratio_first"], ratio_first_slow=slow["ratio_first"],
                     ratio_extrap=round(2 * slow["ratio"] - fast["ratio"], 6) if two else None,
                     ratio_first_extrap=round(2 * slow["ratio_first"] - fast["ratio_first"], 6) if two else None,
-                    exact_model=EXACT_BEAM.get(c[0]) if c[1] == "0" else None,
+                    # MODEL.md 6's value, for its own tips (lean away at L/d 22 and 44)
+                    exact_model=references.EXACT_BEAM.get(c[0]) if c[1] == "0" else None,
                     transits_pair=list(rates))
             row["steps"] = sum(x["steps"] for x in lines)
             row["wall_s"] = round(sum(x["wall_s"] for x in lines), 1)
@@ -150,7 +151,7 @@ def main():
         if args.scene == "beam":
             print(f"beam L/d {r['Ld']} phi {r['phi']:.4f} ranks {r['ranks']}: P_max/P_ref {r['ratio_fast']:.4f} (T) "
                   f"{r['ratio_slow']:.4f} (2T) -> {r['ratio_extrap']}; first rupture {r['ratio_first_fast']:.4f} "
-                  f"{r['ratio_first_slow']:.4f} -> {r['ratio_first_extrap']}; exact model {r['exact_model']}; "
+                  f"{r['ratio_first_slow']:.4f} -> {r['ratio_first_extrap']}; MODEL.md 6 (its tips) {r['exact_model']}; "
                   f"kink {r['kink_deg']} deg; wall {r['wall_s']} s")
         else:
             print(f"biaxial L/d {r['Ld']} alpha {r['alpha']} a/L {r['aL']}: kinks {r['kink1_deg']} {r['kink2_deg']} deg "

@@ -209,7 +209,7 @@ def figure_beam(rows, path, static=()):
     own = sorted((r["Ld"], r["ratio"]) for r in static if r["scene"] == "beam")
     if own:
         ax.plot(*zip(*own), "s--", mfc="none", label="exact model, first rupture (quasi-static solver)")
-    ex = sorted(sweep.EXACT_BEAM.items())
+    ex = sorted(references.EXACT_BEAM.items())
     ax.plot(*zip(*ex), "x", color="grey", label="MODEL 6 (its tips: lean away at L/d 22, 44)")
     ax.plot([22, 44, 88], [0.90, 0.95, 0.98], "^:", label="paper")
     ax.axhline(1.0, color="k", lw=1)

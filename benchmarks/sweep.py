@@ -29,7 +29,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "sweep")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from references import AL, EXACT, EXACT_BEAM    # noqa: E402,F401
+from references import AL, EXACT    # noqa: E402
 
 # each scene: its deck and the variables that select it
 SCENES = {
@@ -128,19 +128,24 @@ def run_one(args, case, transits, workdir):
         cmd = mpi + cmd
     # the deck's folder, for its includes; a private copy of the deck, since
     # LAMMPS reads its input as it goes
-    proc = subprocess.Popen(cmd, cwd=os.path.join(ROOT, os.path.dirname(deck_rel)),
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    out = proc.stdout.read()
-    _, status, usage = os.wait4(proc.pid, 0)
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    if proc.returncode != 0 or not os.path.exists(result):
-        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{out[-3000:]}")
-    with open(result) as f:
-        line = json.loads(f.read().strip().splitlines()[-1])
+    line, usage = run_for_line(cmd, os.path.join(ROOT, os.path.dirname(deck_rel)), result)
     line.update(key=case.key(transits), case=case.key(), transits=transits,
                 peak_rss_mb=round(usage.ru_maxrss / 1024.0, 1),
                 command=reproduce(cmd, deck, deck_rel, result))
     return line
+
+
+def run_for_line(cmd, cwd, result):
+    """Run cmd in cwd; return the last JSON line it wrote to result, and the
+    child's resource usage (its peak memory)."""
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0 or not os.path.exists(result):
+        raise RuntimeError(f"{' '.join(cmd)} failed ({code}):\n{out[-3000:]}")
+    with open(result) as f:
+        return json.loads(f.read().strip().splitlines()[-1]), usage
 
 
 STATIC = os.path.join(ROOT, "benchmarks", "static_reference.py")
@@ -162,13 +167,7 @@ def run_static(args, case, workdir):
         cmd = [sys.executable, STATIC, "panel", "--kind", case.scene, "--aL", case.params["aL"],
                "--Ld", str(case.Ld), "--result", result]
     start = time.time()
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    out = proc.stdout.read()
-    _, status, usage = os.wait4(proc.pid, 0)
-    if os.waitstatus_to_exitcode(status) != 0 or not os.path.exists(result):
-        raise RuntimeError(f"{' '.join(cmd)} failed:\n{out[-3000:]}")
-    with open(result) as f:
-        line = json.loads(f.read().strip().splitlines()[-1])
+    line, usage = run_for_line(cmd, ROOT, result)
     line.update(key=case.key() + "-static", case=case.key(), wall_s=round(time.time() - start, 2),
                 peak_rss_mb=round(usage.ru_maxrss / 1024.0, 1),
                 command=" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c
