@@ -116,7 +116,7 @@ def biaxial(Ld, alpha_deg=60.0, aL=0.41, Sratio=None, shift=True):
     tx, ty = math.sin(al), math.cos(al)
     nx_, ny_ = -ty, tx
     cn = nx_ * xm + ny_ * ym
-    cshift = ((round(2.0 * cn - 0.5) + 0.5) / 2.0 - cn) if shift else 0.0
+    cshift = ((lround(2.0 * cn - 0.5 + 1e-6) + 0.5) / 2.0 - cn) if shift else 0.0    # as in.biaxial's
     cx, cy = xm + cshift * nx_, ym + cshift * ny_
     a = aL * L
     p1 = (cx - 0.5 * a * tx, cy - 0.5 * a * ty)
@@ -291,7 +291,7 @@ def result_line(args, line):
 START = time.time()
 
 
-def main(argv=None):
+def main_parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="scene", required=True)
     p = sub.add_parser("panel")
@@ -315,7 +315,11 @@ def main(argv=None):
     m.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
     m.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi")
     m.add_argument("--out", default=".")
-    args = ap.parse_args(argv)
+    return ap
+
+
+def main(argv=None):
+    args = main_parser().parse_args(argv)
     if args.scene == "panel":
         x = float(Fraction(args.aL))
         v, rec, ncut = panel(args.kind, x, args.Ld)

@@ -170,6 +170,11 @@ if(python_found)
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py biaxial_faces ${LMP} ${CMAKE_SOURCE_DIR})
   set_tests_properties(crack_path_tool example_beam example_biaxial_crack_faces PROPERTIES
     FAIL_REGULAR_EXPRESSION "FAIL")
+  # the deck's quasi-static growth against the exact static path (needs the solver's library)
+  add_test(NAME example_biaxial_quasi_static
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py biaxial_quasi_static ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(example_biaxial_quasi_static PROPERTIES LABELS static
+    ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
 # the quasi-static reference solver (python/brittle_static.py, benchmarks/static_reference.py)

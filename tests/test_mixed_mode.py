@@ -4,6 +4,7 @@
     test_mixed_mode.py crack_path
     test_mixed_mode.py beam LAUNCHER SOURCE_DIR
     test_mixed_mode.py biaxial_faces LAUNCHER SOURCE_DIR
+    test_mixed_mode.py biaxial_quasi_static LAUNCHER SOURCE_DIR
 
 Exits non-zero, with the reason, on failure.
 """
@@ -209,6 +210,41 @@ def test_biaxial_faces(launcher, src):
             check(got == want, f"contact auto at Sratio {R}: the pre-crack's contact is {got} (want {want})")
 
 
+def test_biaxial_quasi_static(launcher, src):
+    """The biaxial deck (its defaults: rule worst, every 400) against the exact
+    quasi-static path of the same plate (benchmarks/static_reference.py, the linear
+    lattice solved rupture by rupture), L/d 22: at each tip the first 6 ruptures are
+    the same bonds in the same order (later ones near the tips have nearly equal
+    loads and may swap), and the kinks over 0.05 L agree within 0.5 deg. This
+    guards that the deck and the solver build the same plate, crack and walls (a
+    tie in placing the crack once put them 180 degrees apart at this size) and
+    that the deck's growth follows the exact path. At this size rule all, every 1
+    follows it too; where it does not (L/d 88) is the README's benchmark, 4 min."""
+    sys.path.insert(0, os.path.join(src, "benchmarks"))
+    import static_reference as sr
+    deck = os.path.join(src, "examples", "biaxial", "in.biaxial")
+    tool = os.path.join(src, "python", "crack_path.py")
+    with tempfile.TemporaryDirectory() as d:
+        res = os.path.join(d, "r.jsonl")
+        lmp(launcher, deck, d, ("Ld", 22), ("tool", tool), ("result", res))
+        dyn = last_json(res)
+        dyn_mid = np.array([[float(v) for v in line.split()[3:5]]
+                            for line in open(os.path.join(d, "ruptures.txt")) if not line.startswith("#")])
+        st = sr.run_biaxial(sr.main_parser().parse_args(["biaxial", "--Ld", "22", "--ruptures", "30", "--out", d]))
+        st_mid = np.array([[float(v) for v in line.split()[3:5]]
+                           for line in open(os.path.join(d, "ruptures_static.txt")) if not line.startswith("#")])
+    centre = np.array([0.5 * (dyn["x1"] + dyn["x2"]), 0.5 * (dyn["y1"] + dyn["y2"])])
+    t = np.array([dyn["x2"] - dyn["x1"], dyn["y2"] - dyn["y1"]])
+    for k, name in ((1, "upper"), (-1, "lower")):
+        a = dyn_mid[k * ((dyn_mid - centre) @ t) > 0][:6]
+        b = st_mid[k * ((st_mid - centre) @ t) > 0][:6]
+        same = len(a) == len(b) == 6 and np.abs(a - b).max() < 0.01
+        check(same, f"{name} tip: the first 6 ruptures are those of the exact static path, in its order")
+    for key in ("kink1_deg", "kink2_deg"):
+        check(abs(dyn[key] - st[key]) < 0.5, f"{key}: deck {dyn[key]}, exact static {st[key]}")
+    print(f"first rupture Sigma_y sqrt(L): deck {dyn['value_first']:.4f} (40 transits), exact static {st['first']:.4f}")
+
+
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "crack_path":
@@ -217,6 +253,8 @@ if __name__ == "__main__":
         test_beam(sys.argv[2], sys.argv[3])
     elif what == "biaxial_faces":
         test_biaxial_faces(sys.argv[2], sys.argv[3])
+    elif what == "biaxial_quasi_static":
+        test_biaxial_quasi_static(sys.argv[2], sys.argv[3])
     else:
         sys.exit(f"unknown test {what}")
     if failures:
