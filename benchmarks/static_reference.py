@@ -130,6 +130,20 @@ def biaxial(Ld, alpha_deg=60.0, aL=0.41, Sratio=None, shift=True):
     return s, lat, inner, (lambda f: f[dofs(top, 1)].sum() / W), tips, info
 
 
+def path_of(out, recs, title, tips, radius, **kw):
+    """Write the ruptures to out/ruptures_static.txt (python/crack_path.py's format)
+    and return crack_path.analyse() of them at the tips."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "ruptures_static.txt")
+    bs.write_ruptures(path, recs, title=title)
+    return crack_path.analyse(crack_path.read_ruptures(path), tips, radius, **kw)
+
+
+def save_json(out, result):
+    with open(os.path.join(out, "static.json"), "w") as fh:
+        json.dump(result, fh, indent=1)
+
+
 def run_biaxial(args):
     s, lat, inner, reaction, tips, info = biaxial(args.Ld, args.alpha, args.aL, shift=not args.noshift)
     print(f"biaxial static: L/d {args.Ld} alpha {args.alpha} a/L {args.aL}: {info['disks']} disks, "
@@ -142,11 +156,7 @@ def run_biaxial(args):
               flush=True)
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), inner, args.ruptures, reaction=reaction,
                    on_rupture=show if args.verbose else None)
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "ruptures_static.txt")
-    bs.write_ruptures(path, recs, title="biaxial static")
-    r = crack_path.read_ruptures(path)
-    res = crack_path.analyse(r, tips, 0.05 * L, annulus=(0.05 * L, 0.15 * L))
+    res = path_of(args.out, recs, "biaxial static", tips, 0.05 * L, annulus=(0.05 * L, 0.15 * L))
     loads = [rec["load"] * math.sqrt(L) for rec in recs]
     out = dict(scene="biaxial_static", Ld=L, alpha=args.alpha, aL=args.aL, shift=not args.noshift,
                ruptures=len(recs), first=loads[0], peak_first_n=max(loads),
@@ -159,8 +169,7 @@ def run_biaxial(args):
           f"kink over 0.05 L {out['kink1_deg']} / {out['kink2_deg']} deg (upper / lower tip; exact model "
           f"-74.8 / -71.9 in magnitude, MTS -70.53); from the ruptures ahead of the tips only "
           f"{out['kink1_ahead_deg']} / {out['kink2_ahead_deg']}")
-    with open(os.path.join(args.out, "static.json"), "w") as fh:
-        json.dump(out, fh, indent=1)
+    save_json(args.out, out)
     return out
 
 
@@ -250,10 +259,7 @@ def run_beam(args):
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures, reaction=reaction)
     ratios = [r["load"] / info["Pref"] for r in recs]
     built = recs[0]["load"] / info["Pref_built"]
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "ruptures_static.txt")
-    bs.write_ruptures(path, recs, title="beam static")
-    res = crack_path.analyse(crack_path.read_ruptures(path), [tip], 0.15 * L)
+    res = path_of(args.out, recs, "beam static", [tip], 0.15 * L)
     reach = res[0]["reach"]
     phi = math.pi / 6 if rot else 0.0
     out = dict(scene="beam_static", Ld=L, phi=round(phi, 6), tip=args.tip, lean=args.lean,
@@ -265,8 +271,7 @@ def run_beam(args):
           f"1.098, 1.057, 1.084 at L/d 22, 44, 88), {built:.5f} against the reference of the built crack "
           f"and load positions; largest over {len(recs)} ruptures {max(ratios):.5f}; kink over 0.15 L "
           f"{out['kink_deg']} deg (exact model, phi 0: 38.7 at 44, 35.3 at 88; MTS 41.4), crack reach {reach:.2f}")
-    with open(os.path.join(args.out, "static.json"), "w") as fh:
-        json.dump(out, fh, indent=1)
+    save_json(args.out, out)
     result_line(args, dict(scene="beam", Ld=L, phi=round(phi, 6), particles=info["disks"], bonds=len(lat.bonds),
                            value=ratios[0] * info["Pref"] / math.sqrt(L),
                            reference=info["Pref"] / math.sqrt(L), ratio=ratios[0], ratio_built=built,
