@@ -1,17 +1,15 @@
 // The contact law as pure functions: exact derivatives, rigid-motion
 // invariance, eq. 1 and its inverse.
+#include "bond_dofs.h"
 #include "brittle_contact_law.h"
 
 #include <gtest/gtest.h>
 #include <random>
 
 using namespace BrittleDEM;
+using BrittleDEMTest::Dofs;
 
 namespace {
-struct Dofs {
-  double xi, yi, xj, yj, thi, thj;
-};
-
 double energy(const Dofs &q, double l0, double a0, double kn, double kt)
 {
   return contact_energy(contact_kinematics(q.xj - q.xi, q.yj - q.yi, l0, a0, q.thi, q.thj), kn,
@@ -38,20 +36,9 @@ TEST(ContactLaw, LoadsAreExactDerivativesOfTheEnergy)
     const ContactLoads L = contact_loads(k, l0, kn * k.dn, kt * k.dt);
     // generalised forces on (xi, yi, xj, yj, thi, thj)
     const double analytic[6] = {L.fx, L.fy, -L.fx, -L.fy, L.torque, L.torque};
-    double *dof[6] = {&q.xi, &q.yi, &q.xj, &q.yj, &q.thi, &q.thj};
-    const double h = 1e-6;
-    double scale = 0.0;
-    for (double a : analytic) scale = std::max(scale, std::fabs(a));
-    for (int c = 0; c < 6; c++) {
-      const double keep = *dof[c];
-      *dof[c] = keep + h;
-      const double ep = energy(q, l0, a0, kn, kt);
-      *dof[c] = keep - h;
-      const double em = energy(q, l0, a0, kn, kt);
-      *dof[c] = keep;
-      const double fd = -(ep - em) / (2 * h);
-      worst = std::max(worst, std::fabs(fd - analytic[c]) / std::max(scale, 1.0));
-    }
+    worst = std::max(worst, BrittleDEMTest::force_error(q, analytic, 1e-6, 1.0, [&](const Dofs &p) {
+                       return energy(p, l0, a0, kn, kt);
+                     }));
   }
   std::printf("max |F - F_fd| / max|F| = %.3e over 500 random bonds\n", worst);
   EXPECT_LT(worst, 1e-6);

@@ -1,5 +1,6 @@
 // The crack-face contact as pure functions: exact derivatives, rigid-motion
 // invariance, free sliding along the face, and the packing of its angle.
+#include "bond_dofs.h"
 #include "brittle_face_contact.h"
 #include "brittle_state.h"
 
@@ -7,12 +8,9 @@
 #include <random>
 
 using namespace BrittleDEM;
+using BrittleDEMTest::Dofs;
 
 namespace {
-struct Dofs {
-  double xi, yi, xj, yj, thi, thj;
-};
-
 // U = kn g^2 / 2 when closed, 0 when open
 double energy(const Dofs &q, double l0, double a0, double psi, double kn)
 {
@@ -42,19 +40,9 @@ TEST(FaceContact, LoadsAreExactDerivativesOfTheEnergy)
     closed++;
     const ContactLoads L = face_loads(f, kn * f.g);
     const double analytic[6] = {L.fx, L.fy, -L.fx, -L.fy, L.torque, L.torque};
-    double *dof[6] = {&q.xi, &q.yi, &q.xj, &q.yj, &q.thi, &q.thj};
-    const double h = 1e-7;
-    double scale = 0.0;
-    for (double a : analytic) scale = std::max(scale, std::fabs(a));
-    for (int c = 0; c < 6; c++) {
-      const double keep = *dof[c];
-      *dof[c] = keep + h;
-      const double ep = energy(q, l0, a0, psi, kn);
-      *dof[c] = keep - h;
-      const double em = energy(q, l0, a0, psi, kn);
-      *dof[c] = keep;
-      worst = std::max(worst, std::fabs(-(ep - em) / (2 * h) - analytic[c]) / scale);
-    }
+    worst = std::max(worst, BrittleDEMTest::force_error(q, analytic, 1e-7, 0.0, [&](const Dofs &p) {
+                       return energy(p, l0, a0, psi, kn);
+                     }));
   }
   std::printf("face contact: max |F - F_fd| / max|F| = %.3e over %d closed random bonds\n", worst,
               closed);

@@ -1,0 +1,35 @@
+// The six degrees of freedom of one bond's two disks, and a central-difference
+// check of generalised forces against the energy they derive from.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace BrittleDEMTest {
+
+struct Dofs {
+  double xi, yi, xj, yj, thi, thj;
+};
+
+// Largest |F_c + dU/dq_c| over q = (xi, yi, xj, yj, thi, thj), dU/dq_c by central
+// differences of step h, relative to max(floor, max_c |F_c|).
+template <class Energy>
+double force_error(Dofs q, const double (&force)[6], double h, double floor, Energy energy)
+{
+  double *dof[6] = {&q.xi, &q.yi, &q.xj, &q.yj, &q.thi, &q.thj};
+  double scale = floor;
+  for (double f : force) scale = std::max(scale, std::fabs(f));
+  double worst = 0.0;
+  for (int c = 0; c < 6; c++) {
+    const double keep = *dof[c];
+    *dof[c] = keep + h;
+    const double ep = energy(q);
+    *dof[c] = keep - h;
+    const double em = energy(q);
+    *dof[c] = keep;
+    worst = std::max(worst, std::fabs(-(ep - em) / (2 * h) - force[c]) / scale);
+  }
+  return worst;
+}
+
+}    // namespace BrittleDEMTest
