@@ -173,7 +173,10 @@ if(python_found)
   # the deck's quasi-static growth against the exact static path (needs the solver's library)
   add_test(NAME example_biaxial_quasi_static
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py biaxial_quasi_static ${LMP} ${CMAKE_SOURCE_DIR})
-  set_tests_properties(example_biaxial_quasi_static PROPERTIES LABELS static
+  # the deck and the static solver build the same beam tips
+  add_test(NAME beam_tips_match_static_solver
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_mixed_mode.py beam_tips ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(example_biaxial_quasi_static beam_tips_match_static_solver PROPERTIES LABELS static
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 

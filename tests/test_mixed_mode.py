@@ -5,6 +5,7 @@
     test_mixed_mode.py beam LAUNCHER SOURCE_DIR
     test_mixed_mode.py biaxial_faces LAUNCHER SOURCE_DIR
     test_mixed_mode.py biaxial_quasi_static LAUNCHER SOURCE_DIR
+    test_mixed_mode.py beam_tips LAUNCHER SOURCE_DIR
 
 Exits non-zero, with the reason, on failure.
 """
@@ -245,6 +246,29 @@ def test_biaxial_quasi_static(launcher, src):
     print(f"first rupture Sigma_y sqrt(L): deck {dyn['value_first']:.4f} (40 transits), exact static {st['first']:.4f}")
 
 
+def test_beam_tips(launcher, src):
+    """in.beam and benchmarks/static_reference.py build the same crack line and tip
+    (x_c, y_tip) for both lattices and both leans over a range of L/d, odd and even."""
+    import re
+    sys.path.insert(0, os.path.join(src, "benchmarks"))
+    import static_reference as sr
+    deck = os.path.join(src, "examples", "beam", "in.beam")
+    pat = re.compile(r"brittle/crack: \d+ bonds cut by \(([-\d.e]+) -5\)-\(([-\d.e]+) ([-\d.e]+)\)")
+    with tempfile.TemporaryDirectory() as d:
+        for L in (11, 15, 22, 33, 44, 57, 88):
+            for phi in ("0", "PI/6"):
+                for lean in ("load", "away"):
+                    cmd = [launcher, "-in", deck, "-log", "none", "-var", "Ld", str(L), "-var", "phi", phi,
+                           "-var", "lean", lean, "-var", "guard", "0", "-var", "ramp", "0",
+                           "-var", "kinktool", "no", "-var", "dump", "no"]
+                    out = subprocess.run(cmd, cwd=d, capture_output=True, text=True).stdout
+                    m = pat.search(out)
+                    x, y = sr.beam_tip(L, phi != "0", sr.lround(L / sr.ROW) + 1, "gap", lean)
+                    ok = m is not None and abs(float(m.group(1)) - x) < 1e-9 and abs(float(m.group(3)) - y) < 1e-9
+                    check(ok, f"L/d {L} phi {phi} lean {lean}: deck {m.groups() if m else None}, "
+                              f"solver x_c {x:.6f} y_tip {y:.6f}")
+
+
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "crack_path":
@@ -253,6 +277,8 @@ if __name__ == "__main__":
         test_beam(sys.argv[2], sys.argv[3])
     elif what == "biaxial_faces":
         test_biaxial_faces(sys.argv[2], sys.argv[3])
+    elif what == "beam_tips":
+        test_beam_tips(sys.argv[2], sys.argv[3])
     elif what == "biaxial_quasi_static":
         test_biaxial_quasi_static(sys.argv[2], sys.argv[3])
     else:
