@@ -197,7 +197,7 @@ def beam_lattice(L, rot):
     return np.array(pts), ny
 
 
-def beam_tip(L, rot, ny, tip, lean):
+def beam_tip(L, rot, tip, lean):
     """in.beam's crack line x_c and tip height: the tip is the same lattice
     configuration at every L/d (tip gap|row, lean load|away; see the deck)."""
     want = 0.25 if lean == "load" else 0.75
@@ -230,7 +230,7 @@ def beam(Ld, tip="gap", lean="load", rot=False):
     offt = 0.0 if rot else ((ny - 1) % 2) * 0.5
     xs1, xs2 = 0.0, lround(2.0 * L / colw) * colw
     xP = (lround(0.75 * L / colw) * colw) if rot else (lround(0.75 * L - offt) + offt)
-    xc, ytip = beam_tip(L, rot, ny, tip, lean)
+    xc, ytip = beam_tip(L, rot, tip, lean)
     bottom, topb = x[:, 1] <= ymin + band, x[:, 1] >= ymax - band
     sup1 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs1) <= 1.2 * colw))
     sup2 = np.flatnonzero(bottom & (np.abs(x[:, 0] - xs2) <= 1.2 * colw))

@@ -129,13 +129,22 @@ def test_crack_path():
         check(abs(fc["shear_energy"] - 0.3) < 1e-9 and fc["tension"] == 5.0, "shear and tension across a crack are detected")
 
 
-def lmp(launcher, deck, work, *vars_):
-    cmd = [launcher, "-in", deck, "-log", "none", "-screen", "none"]
+def lmp(launcher, deck, work, *vars_, screen=False):
+    """Run the deck with -var NAME VALUE for each pair; return its screen output
+    (empty unless screen)."""
+    cmd = [launcher, "-in", deck, "-log", "none"] + ([] if screen else ["-screen", "none"])
     for k, v in vars_:
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)}:\n{p.stdout[-3000:]}{p.stderr[-3000:]}")
+    return p.stdout
+
+
+def midpoints(path):
+    """The rupture midpoints (x, y) of a rupture file, in its order."""
+    r = cp.read_ruptures(path)
+    return np.column_stack([r["x"], r["y"]])
 
 
 def last_json(path):
@@ -229,11 +238,8 @@ def test_biaxial_quasi_static(launcher, src):
         res = os.path.join(d, "r.jsonl")
         lmp(launcher, deck, d, ("Ld", 22), ("tool", tool), ("result", res))
         dyn = last_json(res)
-        dyn_mid = np.array([[float(v) for v in line.split()[3:5]]
-                            for line in open(os.path.join(d, "ruptures.txt")) if not line.startswith("#")])
         st = sr.run_biaxial(sr.main_parser().parse_args(["biaxial", "--Ld", "22", "--ruptures", "30", "--out", d]))
-        st_mid = np.array([[float(v) for v in line.split()[3:5]]
-                           for line in open(os.path.join(d, "ruptures_static.txt")) if not line.startswith("#")])
+        dyn_mid, st_mid = (midpoints(os.path.join(d, f)) for f in ("ruptures.txt", "ruptures_static.txt"))
     centre = np.array([0.5 * (dyn["x1"] + dyn["x2"]), 0.5 * (dyn["y1"] + dyn["y2"])])
     t = np.array([dyn["x2"] - dyn["x1"], dyn["y2"] - dyn["y1"]])
     for k, name in ((1, "upper"), (-1, "lower")):
@@ -258,12 +264,10 @@ def test_beam_tips(launcher, src):
         for L in (11, 15, 22, 33, 44, 57, 88):
             for phi in ("0", "PI/6"):
                 for lean in ("load", "away"):
-                    cmd = [launcher, "-in", deck, "-log", "none", "-var", "Ld", str(L), "-var", "phi", phi,
-                           "-var", "lean", lean, "-var", "guard", "0", "-var", "ramp", "0",
-                           "-var", "kinktool", "no", "-var", "dump", "no"]
-                    out = subprocess.run(cmd, cwd=d, capture_output=True, text=True).stdout
+                    out = lmp(launcher, deck, d, ("Ld", L), ("phi", phi), ("lean", lean), ("guard", 0),
+                              ("ramp", 1e-9), ("kinktool", "no"), ("dump", "no"), screen=True)    # 0 steps
                     m = pat.search(out)
-                    x, y = sr.beam_tip(L, phi != "0", sr.lround(L / sr.ROW) + 1, "gap", lean)
+                    x, y = sr.beam_tip(L, phi != "0", "gap", lean)
                     ok = m is not None and abs(float(m.group(1)) - x) < 1e-9 and abs(float(m.group(3)) - y) < 1e-9
                     check(ok, f"L/d {L} phi {phi} lean {lean}: deck {m.groups() if m else None}, "
                               f"solver x_c {x:.6f} y_tip {y:.6f}")
