@@ -280,6 +280,73 @@ def run_beam(args):
     return out
 
 
+# ---------------------------------------------------------------- K field
+def lefm_displacement(x1, x2, kI, kII):
+    """Williams's near-tip displacements (plane stress) in the crack frame:
+    axis x1 ahead of the tip, faces at theta = +-pi."""
+    mu = E / (2.0 * (1.0 + NU))
+    kappa = (3.0 - NU) / (1.0 + NU)
+    r, th = np.hypot(x1, x2), np.arctan2(x2, x1)
+    c, s, f = np.cos(th / 2), np.sin(th / 2), np.sqrt(r / (2.0 * math.pi)) / (2.0 * mu)
+    u1 = f * (kI * c * (kappa - 1 + 2 * s * s) + kII * s * (kappa + 1 + 2 * c * c))
+    u2 = f * (kI * s * (kappa + 1 - 2 * c * c) - kII * c * (kappa - 1 - 2 * s * s))
+    return u1, u2
+
+
+def kfield(R, kI, kII, tip="gap", lean="load", rot=False, ring=2.0):
+    """A disk of radius R of in.beam's lattice around in.beam's crack tip (the same
+    tip configuration), its outer ring (depth `ring`) held at the LEFM field of
+    K_I, K_II, the crack axis +y as in the beam: the beam's crack tip without
+    the beam. Pairs within 2 ring depths of the ring are not evaluated. The
+    load factor scales K_I and K_II."""
+    Lb = math.ceil(R / 0.38) + 2
+    xall, _ = beam_lattice(Lb, rot)
+    xc, ytip = beam_tip(Lb, rot, tip, lean)
+    v = xall - np.array([xc, ytip])
+    x = xall[np.hypot(v[:, 0], v[:, 1]) <= R]
+    lat = bs.Lattice(x, bs.Lattice.neighbours(x))
+    x1, x2 = x[:, 1] - ytip, -(x[:, 0] - xc)        # crack frame: e1 = +y, e2 = -x
+    rr = np.hypot(x1, x2)
+    held = np.flatnonzero(rr > R - ring)
+    u1, u2 = lefm_displacement(x1[held], x2[held], kI, kII)
+    fixed = np.concatenate([dofs(held, 0), dofs(held, 1)])
+    values = np.concatenate([-u2, u1])               # global u = u1 e1 + u2 e2
+    s = bs.Solver(lat, KN, KT, fixed, values)
+    ncut = cut(lat, s, (xc, ytip - 2.0 * R), (xc, ytip))
+    return s, lat, rr <= R - 3.0 * ring, (xc, ytip, 90.0), dict(disks=len(x), cut=ncut, xc=xc, ytip=ytip)
+
+
+def run_kfield(args):
+    rot = args.phi.upper() in ("PI/6", "0.523599")
+    ratio = args.ratio
+    if ratio is None:                                # the beam's nominal K_II/K_I (MODEL.md 5.2)
+        ratio = (1.39 * 0.625) / (8.76 * 0.1875)
+    s, lat, crit, tip, info = kfield(args.R, 1.0, ratio, args.tip, args.lean, rot)
+    recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures)
+    rr = math.hypot(1.0, 3.0 * ratio)
+    th0 = math.asin(ratio / rr) - math.acos(1.0 / rr)
+    ktt_mts = math.cos(th0 / 2) * (math.cos(th0 / 2) ** 2 - 1.5 * ratio * math.sin(th0))
+    alpha = 1.0 / (recs[0]["factor"] * ktt_mts)     # K_tt of the lattice over the MTS K_tt
+    radii = [f * args.R for f in (0.1, 0.2, 0.3)]
+    kinks = {}
+    for r in radii:
+        res = path_of(args.out, recs, "kfield static", [tip], r)
+        kinks[round(r / args.R, 2)] = res[0]["kink_deg"]
+    reach = res[0]["reach"]
+    phi = math.pi / 6 if rot else 0.0
+    out = dict(scene="kfield_static", R=args.R, phi=round(phi, 6), tip=args.tip, lean=args.lean,
+               ratio=ratio, mts_kink_deg=round(math.degrees(th0), 3), ruptures=len(recs),
+               first_KI=recs[0]["factor"], alpha=alpha, kinks_deg=kinks, reach=reach,
+               disks=info["disks"], loads_KI=[r["factor"] for r in recs])
+    print(f"kfield static: R {args.R} phi {phi:.4f} (in.beam's lattice), tip {args.tip}, lean {args.lean}, "
+          f"K_II/K_I {ratio:.4f}: {info['disks']} disks; first rupture at K_I = {recs[0]['factor']:.5f} K_IC "
+          f"(lattice K_tt / MTS K_tt = {alpha:.4f}); kink over 0.1, 0.2, 0.3 R: "
+          + ", ".join(f"{k:.2f}" if k is not None else "-" for k in kinks.values())
+          + f" deg (MTS {math.degrees(th0):.2f}); crack reach {reach:.2f}")
+    save_json(args.out, out)
+    return out
+
+
 def result_line(args, line):
     """Append the result as the decks' JSON line (brittle/result), with solver
     static, the wall time and the peak memory of this process."""
@@ -320,6 +387,14 @@ def main_parser():
     m.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
     m.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi")
     m.add_argument("--out", default=".")
+    k = sub.add_parser("kfield", help="in.beam's crack tip in a disk of radius R held at the LEFM field")
+    k.add_argument("--R", type=int, default=40)
+    k.add_argument("--ratio", type=float, default=None, help="K_II/K_I (default: the beam's, 0.529)")
+    k.add_argument("--ruptures", type=int, default=30)
+    k.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
+    k.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
+    k.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi (crack axis +y)")
+    k.add_argument("--out", default=".")
     return ap
 
 
@@ -335,6 +410,8 @@ def main(argv=None):
                                reference=references.lefm_panel(args.kind, x)))
     elif args.scene == "beam":
         run_beam(args)
+    elif args.scene == "kfield":
+        run_kfield(args)
     else:
         run_biaxial(args)
 

@@ -182,7 +182,7 @@ endif()
 
 # the quasi-static reference solver (python/brittle_static.py, benchmarks/static_reference.py)
 if(python_found)
-  foreach(part patch panels beam)
+  foreach(part patch panels beam kfield)
     add_test(NAME static_reference_${part}
       COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_static_reference.py ${part})
     set_tests_properties(static_reference_${part} PROPERTIES LABELS static

@@ -271,6 +271,14 @@ def test_beam_tips(launcher, src):
                     ok = m is not None and abs(float(m.group(1)) - x) < 1e-9 and abs(float(m.group(3)) - y) < 1e-9
                     check(ok, f"L/d {L} phi {phi} lean {lean}: deck {m.groups() if m else None}, "
                               f"solver x_c {x:.6f} y_tip {y:.6f}")
+        # bad values stop the deck with its own message, naming the variable
+        for name, bad in (("ramp", 0), ("transits", -1), ("visc", -0.1), ("lean", "up"), ("phi", 0.3),
+                          ("mode", "fast")):
+            p = subprocess.run([launcher, "-in", deck, "-log", "none", "-var", name, str(bad)], cwd=d,
+                               capture_output=True, text=True)
+            said = f"in.beam: {name} must be"
+            check(p.returncode != 0 and said in p.stdout, f"{name} {bad}: exit {p.returncode}, "
+                  f"{'says' if said in p.stdout else 'does not say'} '{said}'")
 
 
 if __name__ == "__main__":

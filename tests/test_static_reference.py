@@ -3,6 +3,8 @@
     test_static_reference.py patch       homogeneous strain and rigid rotation
     test_static_reference.py panels      MODEL.md 6's independent solution, L/d 11
     test_static_reference.py beam        MODEL.md 6's beam first-rupture load, L/d 22
+    test_static_reference.py kfield      the LEFM field (finite differences) and the
+                                         boundary-layer factors of MODEL.md 6
 """
 import math
 import os
@@ -97,7 +99,54 @@ def beam():
           f" tip ({info['xc']}, {info['ytip']:.3f})")
 
 
+def kfield():
+    """The imposed LEFM field is exact: finite-difference stresses of
+    lefm_displacement give sigma_22 = K_I/sqrt(2 pi r), sigma_12 = K_II/sqrt(2 pi r)
+    ahead of the tip, traction-free faces, and equilibrium. Then the lattice
+    reads it as MODEL.md 6's boundary-layer solution does (nu 1/7, phi 0 there:
+    the crack along a lattice row, in.beam's phi = pi/6): mode I alpha 0.928 at
+    R = 20 d, mode II max K_tt/K_II 1.079 at R = 40 d, within the +-2.5% of the
+    tip configuration."""
+    kI, kII, h = 0.7, 0.3, 1e-4
+    c = sr.E / (1.0 - sr.NU ** 2)
+
+    def stress(x1, x2):
+        def grad(f):
+            return [(f(x1 + h, x2) - f(x1 - h, x2)) / (2 * h), (f(x1, x2 + h) - f(x1, x2 - h)) / (2 * h)]
+        (u11, u12), (u21, u22) = grad(lambda a, b: sr.lefm_displacement(a, b, kI, kII)[0]), \
+            grad(lambda a, b: sr.lefm_displacement(a, b, kI, kII)[1])
+        e11, e22, g12 = u11, u22, u12 + u21
+        return c * (e11 + sr.NU * e22), c * (e22 + sr.NU * e11), c * (1 - sr.NU) / 2 * g12
+
+    r = 3.0
+    s11, s22, s12 = stress(np.array(r), np.array(0.0))
+    f = math.sqrt(2 * math.pi * r)
+    check("LEFM field ahead of the tip", abs(s22 * f / kI - 1) < 1e-6 and abs(s12 * f / kII - 1) < 1e-6,
+          f"sigma_22 sqrt(2 pi r) = {s22 * f:.8f} (K_I {kI}), sigma_12 sqrt(2 pi r) = {s12 * f:.8f} (K_II {kII})")
+    worst = 0.0
+    for sgn in (1.0, -1.0):       # the faces, 1e-3 rad off so the stencil stays on one side
+        th = sgn * (math.pi - 1e-3)
+        _, t22, t12 = stress(np.array(r * math.cos(th)), np.array(r * math.sin(th)))
+        worst = max(worst, abs(t22), abs(t12))
+    check("LEFM faces traction-free", worst * f < 2e-3 * kI, f"largest face traction x sqrt(2 pi r): {worst * f:.2e}")
+    th = np.linspace(-2.5, 2.5, 11)
+    p1, p2, H = 2.0 * np.cos(th), 2.0 * np.sin(th), 1e-3
+    div1 = (stress(p1 + H, p2)[0] - stress(p1 - H, p2)[0] + stress(p1, p2 + H)[2] - stress(p1, p2 - H)[2]) / (2 * H)
+    div2 = (stress(p1 + H, p2)[2] - stress(p1 - H, p2)[2] + stress(p1, p2 + H)[1] - stress(p1, p2 - H)[1]) / (2 * H)
+    scale = abs(stress(p1, p2)[1]).max() / 2.0
+    err = max(abs(div1).max(), abs(div2).max()) / scale
+    check("LEFM field in equilibrium", err < 1e-3, f"|div sigma| / (|sigma| / r) = {err:.1e}")
+    crit = bs.Criterion(1.0, 1.0, sr.E, sr.NU)
+    for name, R, k1, k2, ref in (("mode I alpha", 20, 1.0, 0.0, 0.928), ("mode II K_tt/K_II", 40, 0.0, 1.0, 1.079)):
+        s, lat, evaluated, tip, info = sr.kfield(R, k1, k2, rot=True)
+        rec = bs.grow(s, crit, evaluated, 1)[0]
+        v = rec["ktt_unit"]
+        check(f"K field R {R}: {name}", abs(v / ref - 1) < 0.025,
+              f"{v:.4f}, MODEL.md 6: {ref} ({100 * (v / ref - 1):+.2f}%); {info['disks']} disks, "
+              f"rupture at ({rec['xmid'] - tip[0]:.2f}, {rec['ymid'] - tip[1]:.2f}) from the tip")
+
+
 if __name__ == "__main__":
-    {"patch": patch, "panels": panels, "beam": beam}[sys.argv[1]]()
+    {"patch": patch, "panels": panels, "beam": beam, "kfield": kfield}[sys.argv[1]]()
     print(f"{'FAIL' if failures else 'passed'}: {len(failures)} failed")
     sys.exit(1 if failures else 0)
