@@ -13,6 +13,12 @@ panel prints Sigma_max sqrt(L)/K_IC at the first rupture (growth from the
 pre-crack is unstable, so that is the peak; MODEL.md 6's table); biaxial
 prints the kink over 0.05 L at both tips (python/crack_path.py's measure),
 and writes the rupture file, readable by crack_path.py, to --out.
+
+    /usr/bin/python3 benchmarks/static_reference.py kfield --R 40 --phi PI/6 --ruptures 60
+
+kfield puts in.beam's crack tip in a disk of radius R held at the LEFM field
+of K_I = 1 and K_II = --ratio (default the beam's 0.529) and prints the kink
+over 0.1, 0.2 and 0.3 R: the criterion's kink on the lattice, without the beam.
 """
 import argparse
 import json
