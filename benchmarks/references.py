@@ -28,14 +28,45 @@ def lefm_panel(scene, x):
                                                             + 3.768 * x ** 3 - 3.04 * x ** 4))
 
 
+def mts(kI, kII):
+    """MODEL.md 4: the MTS kink angle th0 (radians) and K_tt(th0)."""
+    rr = math.hypot(kI, 3.0 * kII)
+    th0 = math.asin(kII / rr) - math.acos(kI / rr)
+    return th0, math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
+
+
 def beam_mts(m=0.1875, v=0.625):
     """MODEL.md 5.2 and 4: the beam's MTS peak load and kink. m = M/(P L) and
     v = V/P at the crack section (the nominal geometry: 0.1875, 0.625; other
     values: a built lattice's crack and load positions, the same a/L = 0.5).
     Returns (P_ref / (K_IC sqrt(L)), the MTS kink in degrees)."""
-    kI = 8.76 * m * math.sqrt(math.pi * 0.5)
-    kII = 1.39 * v * math.sqrt(math.pi * 0.5)
-    rr = math.hypot(kI, 3.0 * kII)
-    th0 = math.asin(kII / rr) - math.acos(kI / rr)
-    ktt = math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
+    th0, ktt = mts(8.76 * m * math.sqrt(math.pi * 0.5), 1.39 * v * math.sqrt(math.pi * 0.5))
     return 1.0 / ktt, math.degrees(th0)
+
+
+def williams_stress(th, kI, kII):
+    """The near-tip stresses times sqrt(2 pi r) (crack along -x1), at angle th."""
+    c, s, c3, s3 = math.cos(th / 2), math.sin(th / 2), math.cos(1.5 * th), math.sin(1.5 * th)
+    s11 = kI * c * (1 - s * s3) - kII * s * (2 + c * c3)
+    s22 = kI * c * (1 + s * s3) + kII * s * c * c3
+    s12 = kI * c * s * c3 + kII * c * (1 - s * s3)
+    return s11, s22, s12
+
+
+def max_principal(kI, kII, n=7200):
+    """Where the largest principal stress on a circle around the tip peaks: its
+    angle (degrees), its value times sqrt(2 pi r), and the direction of the
+    plane normal to its axis (degrees, within 90 of the crack axis). The pair
+    criterion of MODEL.md 3 reads the principal stress, not the hoop stress
+    of MTS; for mode I this peaks at +-60 deg, 3 sqrt3/4 K/sqrt(2 pi r)."""
+    best = None
+    for k in range(-n // 2 + 1, n // 2):
+        th = math.pi * 2 * k / n
+        a, b, c = williams_stress(th, kI, kII)
+        s1 = 0.5 * (a + b) + math.hypot(0.5 * (a - b), c)
+        if best is None or s1 > best[1] + 1e-12:
+            best = (th, s1, 0.5 * math.atan2(2 * c, a - b))
+    th, s1, axis = best
+    plane = math.degrees(axis) + 90.0
+    plane = plane - 180.0 if plane > 90.0 else plane
+    return math.degrees(th), s1, plane

@@ -329,9 +329,8 @@ def run_kfield(args):
         ratio = (1.39 * 0.625) / (8.76 * 0.1875)
     s, lat, crit, tip, info = kfield(args.R, 1.0, ratio, args.tip, args.lean, rot)
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures)
-    rr = math.hypot(1.0, 3.0 * ratio)
-    th0 = math.asin(ratio / rr) - math.acos(1.0 / rr)
-    ktt_mts = math.cos(th0 / 2) * (math.cos(th0 / 2) ** 2 - 1.5 * ratio * math.sin(th0))
+    th0, ktt_mts = references.mts(1.0, ratio)
+    _, _, plane = references.max_principal(1.0, ratio)
     alpha = 1.0 / (recs[0]["factor"] * ktt_mts)     # K_tt of the lattice over the MTS K_tt
     radii = [f * args.R for f in (0.1, 0.2, 0.3)]
     kinks = {}
@@ -341,14 +340,16 @@ def run_kfield(args):
     reach = res[0]["reach"]
     phi = math.pi / 6 if rot else 0.0
     out = dict(scene="kfield_static", R=args.R, phi=round(phi, 6), tip=args.tip, lean=args.lean,
-               ratio=ratio, mts_kink_deg=round(math.degrees(th0), 3), ruptures=len(recs),
+               ratio=ratio, mts_kink_deg=round(math.degrees(th0), 3),
+               max_principal_plane_deg=round(plane, 3), ruptures=len(recs),
                first_KI=recs[0]["factor"], alpha=alpha, kinks_deg=kinks, reach=reach,
                disks=info["disks"], loads_KI=[r["factor"] for r in recs])
     print(f"kfield static: R {args.R} phi {phi:.4f} (in.beam's lattice), tip {args.tip}, lean {args.lean}, "
           f"K_II/K_I {ratio:.4f}: {info['disks']} disks; first rupture at K_I = {recs[0]['factor']:.5f} K_IC "
           f"(lattice K_tt / MTS K_tt = {alpha:.4f}); kink over 0.1, 0.2, 0.3 R: "
           + ", ".join(f"{k:.2f}" if k is not None else "-" for k in kinks.values())
-          + f" deg (MTS {math.degrees(th0):.2f}); crack reach {reach:.2f}")
+          + f" deg (MTS {math.degrees(th0):.2f}; the plane normal to the largest near-tip principal stress "
+          f"{plane:.2f}); crack reach {reach:.2f}")
     save_json(args.out, out)
     return out
 
