@@ -35,12 +35,17 @@ def mts(kI, kII):
     return th0, math.cos(th0 / 2) * (kI * math.cos(th0 / 2) ** 2 - 1.5 * kII * math.sin(th0))
 
 
+def beam_k(m=0.1875, v=0.625):
+    """MODEL.md 5.2: the beam's K_I, K_II per P / sqrt(L), for m = M/(P L) and
+    v = V/P at the crack section (a/L = 0.5)."""
+    return 8.76 * m * math.sqrt(math.pi * 0.5), 1.39 * v * math.sqrt(math.pi * 0.5)
+
+
 def beam_mts(m=0.1875, v=0.625):
-    """MODEL.md 5.2 and 4: the beam's MTS peak load and kink. m = M/(P L) and
-    v = V/P at the crack section (the nominal geometry: 0.1875, 0.625; other
-    values: a built lattice's crack and load positions, the same a/L = 0.5).
-    Returns (P_ref / (K_IC sqrt(L)), the MTS kink in degrees)."""
-    th0, ktt = mts(8.76 * m * math.sqrt(math.pi * 0.5), 1.39 * v * math.sqrt(math.pi * 0.5))
+    """MODEL.md 5.2 and 4: the beam's MTS peak load and kink. m, v as in beam_k
+    (the nominal geometry: 0.1875, 0.625; other values: a built lattice's crack
+    and load positions). Returns (P_ref / (K_IC sqrt(L)), the MTS kink in degrees)."""
+    th0, ktt = mts(*beam_k(m, v))
     return 1.0 / ktt, math.degrees(th0)
 
 

@@ -136,13 +136,18 @@ def biaxial(Ld, alpha_deg=60.0, aL=0.41, Sratio=None, shift=True):
     return s, lat, inner, (lambda f: f[dofs(top, 1)].sum() / W), tips, info
 
 
-def path_of(out, recs, title, tips, radius, **kw):
+def write_path(out, recs, title):
     """Write the ruptures to out/ruptures_static.txt (python/crack_path.py's format)
-    and return crack_path.analyse() of them at the tips."""
+    and return them as crack_path reads them."""
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, "ruptures_static.txt")
     bs.write_ruptures(path, recs, title=title)
-    return crack_path.analyse(crack_path.read_ruptures(path), tips, radius, **kw)
+    return crack_path.read_ruptures(path)
+
+
+def path_of(out, recs, title, tips, radius, **kw):
+    """write_path(), then crack_path.analyse() of the ruptures at the tips."""
+    return crack_path.analyse(write_path(out, recs, title), tips, radius, **kw)
 
 
 def save_json(out, result):
@@ -225,6 +230,11 @@ def beam_tip(L, rot, tip, lean):
     return xc, (nlast + 0.5) * q
 
 
+def rotated(phi):
+    """The decks' phi argument: True for PI/6, False for 0."""
+    return phi.upper() in ("PI/6", "0.523599")
+
+
 def beam(Ld, tip="gap", lean="load", rot=False):
     """in.beam's beam (phi = 0 or, rot, pi/6). Returns (solver, lattice, evaluated,
     reaction, tip, info); the load is P per unit load-point displacement."""
@@ -259,7 +269,7 @@ def beam(Ld, tip="gap", lean="load", rot=False):
 
 
 def run_beam(args):
-    rot = args.phi.upper() in ("PI/6", "0.523599")
+    rot = rotated(args.phi)
     s, lat, crit, reaction, tip, info = beam(args.Ld, args.tip, args.lean, rot)
     L = args.Ld
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures, reaction=reaction)
@@ -323,20 +333,21 @@ def kfield(R, kI, kII, tip="gap", lean="load", rot=False, ring=2.0):
 
 
 def run_kfield(args):
-    rot = args.phi.upper() in ("PI/6", "0.523599")
+    rot = rotated(args.phi)
     ratio = args.ratio
     if ratio is None:                                # the beam's nominal K_II/K_I (MODEL.md 5.2)
-        ratio = (1.39 * 0.625) / (8.76 * 0.1875)
+        kI, kII = references.beam_k()
+        ratio = kII / kI
     s, lat, crit, tip, info = kfield(args.R, 1.0, ratio, args.tip, args.lean, rot)
     recs = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), crit, args.ruptures)
     th0, ktt_mts = references.mts(1.0, ratio)
     _, _, plane = references.max_principal(1.0, ratio)
     alpha = 1.0 / (recs[0]["factor"] * ktt_mts)     # K_tt of the lattice over the MTS K_tt
-    radii = [f * args.R for f in (0.1, 0.2, 0.3)]
+    ruptures = write_path(args.out, recs, "kfield static")
     kinks = {}
-    for r in radii:
-        res = path_of(args.out, recs, "kfield static", [tip], r)
-        kinks[round(r / args.R, 2)] = res[0]["kink_deg"]
+    for frac in (0.1, 0.2, 0.3):
+        res = crack_path.analyse(ruptures, [tip], frac * args.R)
+        kinks[frac] = res[0]["kink_deg"]
     reach = res[0]["reach"]
     phi = math.pi / 6 if rot else 0.0
     out = dict(scene="kfield_static", R=args.R, phi=round(phi, 6), tip=args.tip, lean=args.lean,
@@ -390,18 +401,15 @@ def main_parser():
     m.add_argument("--result", help="append the JSON result line to this file")
     m.add_argument("--Ld", type=int, default=22)
     m.add_argument("--ruptures", type=int, default=1)
-    m.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
-    m.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
-    m.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi")
-    m.add_argument("--out", default=".")
     k = sub.add_parser("kfield", help="in.beam's crack tip in a disk of radius R held at the LEFM field")
     k.add_argument("--R", type=int, default=40)
     k.add_argument("--ratio", type=float, default=None, help="K_II/K_I (default: the beam's, 0.529)")
     k.add_argument("--ruptures", type=int, default=30)
-    k.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
-    k.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
-    k.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi (crack axis +y)")
-    k.add_argument("--out", default=".")
+    for q in (m, k):        # in.beam's crack tip, both scenes
+        q.add_argument("--tip", choices=("gap", "row"), default="gap", help="as in.beam's tip")
+        q.add_argument("--lean", choices=("load", "away"), default="load", help="as in.beam's lean")
+        q.add_argument("--phi", default="0", help="0 or PI/6, as in.beam's phi (crack axis +y)")
+        q.add_argument("--out", default=".")
     return ap
 
 

@@ -137,17 +137,17 @@ def kfield():
     err = max(abs(div1).max(), abs(div2).max()) / scale
     check("LEFM field in equilibrium", err < 1e-3, f"|div sigma| / (|sigma| / r) = {err:.1e}")
     # the references the kink is read against: MTS and the largest principal stress
-    ref = sr.references
+    refs = sr.references
     worst = 0.0
     for t in np.linspace(-3.0, 3.0, 13):     # Williams's stresses = those of the imposed displacements
         fd = stress(np.array(r * math.cos(t)), np.array(r * math.sin(t)))
-        worst = max(worst, max(abs(a * f - b) for a, b in zip(fd, ref.williams_stress(t, kI, kII))))
+        worst = max(worst, max(abs(a * f - b) for a, b in zip(fd, refs.williams_stress(t, kI, kII))))
     check("Williams stresses of the references", worst < 1e-6,
           f"largest difference from the field's finite-difference stresses, x sqrt(2 pi r): {worst:.1e}")
-    th, ktt = ref.mts(0.0, 1.0)
+    th, ktt = refs.mts(0.0, 1.0)
     check("MTS, pure mode II", abs(math.degrees(th) + math.degrees(math.acos(1 / 3))) < 1e-9
           and abs(ktt - 2 / math.sqrt(3)) < 1e-12, f"th0 {math.degrees(th):.4f} deg, K_tt/K_II {ktt:.6f}")
-    where, s1, plane = ref.max_principal(1.0, 0.0)
+    where, s1, plane = refs.max_principal(1.0, 0.0)
     check("largest principal stress, mode I", abs(abs(where) - 60) < 1e-9 and abs(s1 - 0.75 * math.sqrt(3)) < 1e-12
           and abs(plane) < 1e-9, f"at {where:.3f} deg, {s1:.6f} K_I/sqrt(2 pi r) (3 sqrt3/4), plane {plane:.3f}")
     crit = bs.Criterion(1.0, 1.0, sr.E, sr.NU)
