@@ -28,6 +28,9 @@ def library_path():
 
 def register(lmp):
     """Add the BRITTLE-DEM styles to the lammps object lmp."""
+    if getattr(lmp, "lmp", None) is None:
+        raise RuntimeError("brittle_dem.register: this lammps instance is closed "
+                           "(lmp.close() was called): create a new one")
     ctypes.CDLL(library_path(), mode=ctypes.RTLD_GLOBAL).brittle_dem_register_c(
         lmp.lmp)
     return lmp

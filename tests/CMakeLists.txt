@@ -130,24 +130,34 @@ brittle_gtest(test_stability)
 target_compile_definitions(test_stability PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME stability COMMAND test_stability)
 set_tests_properties(stability PROPERTIES LABELS stability)
-# the guard warns at setup; above the critical step the run then diverges and
-# stops naming the atoms; just below it the run completes (the estimate is sharp)
-function(guard_case name factor regex)
+# the time-step policy: above guard x the critical step the setup warns; above
+# the critical step it stops naming the mode and the limit, unless 'critical
+# warn', and then the run diverges and stops naming the atoms; just below it
+# the run completes (the bound is sharp on these lattices)
+function(guard_case name vars regex)
   add_test(NAME stability_guard_${name}
-    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor ${factor})
+    COMMAND ${LMP} -log none -in ${DECKS}/in.guard ${vars})
   set_tests_properties(stability_guard_${name} PROPERTIES LABELS stability
     PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
-guard_case(1.5x_warns_then_stops 1.5
-  "WARNING: Bond brittle: timestep [0-9.e-]+ exceeds 0.5 of the critical time step.*ERROR on proc 0: Bond brittle: unstable run at step [0-9]+: .* on [0-9]+ atom.s., IDs [0-9]")
-guard_case(1.02x_diverges 1.02 "ERROR on proc 0: Bond brittle: unstable run at step")
-guard_case(0.98x_completes 0.98 "timestep [0-9.e-]+ exceeds 0.5.*guard: run completed")
+guard_case(1.5x_stops_at_setup "-var;factor;1.5"
+  "ERROR: Bond brittle: timestep [0-9.e-]+ is 1.5 times the critical time step [0-9.e-]+ \\(rotation mode of disk [0-9]+\\): the run would be unstable.*critical warn")
+guard_case(1.5x_critical_warn_then_stops "-var;factor;1.5;-var;critical;warn"
+  "WARNING: Bond brittle: timestep [0-9.e-]+ is 1.5 times the critical time step.*ERROR on proc 0: Bond brittle: unstable run at step [0-9]+: .* on [0-9]+ atom.s., IDs [0-9]")
+guard_case(1.02x_diverges "-var;factor;1.02;-var;critical;warn" "ERROR on proc 0: Bond brittle: unstable run at step")
+guard_case(0.98x_completes "-var;factor;0.98" "timestep [0-9.e-]+ exceeds 0.5.*guard: run completed")
 set_tests_properties(stability_guard_0.98x_completes PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+# a chain (nu 0.25, its zone-edge mode limits): the bound holds and is sharp
+# there too (the old per-disk estimate was sqrt 2 too long a step)
+guard_case(chain_0.98x_completes "-var;scene;chain;-var;factor;0.98" "translation mode.*guard: run completed")
+set_tests_properties(stability_guard_chain_0.98x_completes PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+guard_case(chain_1.02x_diverges "-var;scene;chain;-var;factor;1.02;-var;critical;warn"
+  "ERROR on proc 0: Bond brittle: unstable run at step")
 # with bond damping the limit is (sqrt(1 + zeta^2) - zeta) of the undamped one
 # (brittle_timestep.h): sharp as well, at a damping fraction of 0.3 and 0.7
 foreach(damp 0.3 0.7)
   add_test(NAME stability_guard_damp${damp}_1.02x_diverges
-    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 1.02 -var damp ${damp})
+    COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 1.02 -var damp ${damp} -var critical warn)
   add_test(NAME stability_guard_damp${damp}_0.98x_completes
     COMMAND ${LMP} -log none -in ${DECKS}/in.guard -var factor 0.98 -var damp ${damp})
   set_tests_properties(stability_guard_damp${damp}_1.02x_diverges PROPERTIES LABELS stability

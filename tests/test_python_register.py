@@ -37,4 +37,13 @@ kn = 1.0e4 * h / (3 ** 0.5 * (1 - 0.142857142857))
 expected = 0.5 * kn * 0.02 ** 2
 print(f"python: bond energy {ebond:.10g}, expected {expected:.10g}")
 assert abs(ebond / expected - 1) < 1e-9
-print("1 passed, 0 failed")
+
+# a closed instance is refused with a Python error, not a segfault (issue 13, item 3)
+lmp.close()
+try:
+    brittle_dem.register(lmp)
+    raise AssertionError("register() of a closed instance did not raise")
+except RuntimeError as err:
+    assert "closed" in str(err), err
+    print(f"python: closed instance refused: {err}")
+print("2 passed, 0 failed")

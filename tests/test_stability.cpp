@@ -27,7 +27,7 @@ constexpr double PI = 3.14159265358979323846;
 
 BondBrittle::TimestepEstimate estimate(LammpsSession &s)
 {
-  auto *b = dynamic_cast<BondBrittle *>(s.lmp->force->bond);
+  auto *b = BondBrittle::of(s.lmp);
   if (!b) throw std::runtime_error("bond style is not brittle");
   return b->critical_timestep();
 }
@@ -120,11 +120,11 @@ TEST_P(PoissonLimit, RunsStablyAtTheGuardedTimeStep)
   s.cmd(lattice_deck(periodic(nu)));
   vibrate(s, 0.01);
   const auto t = estimate(s);
-  const double dt = 0.5 * t.dt();    // the default guard fraction
+  const double dt = 0.5 * t.dt;    // the default guard fraction
   const Drift d = run_nve(s, dt, 20000, 1000);
-  std::printf("nu = %.4g: critical dt %.5g (translation %.5g, rotation %.5g), run at %.5g: "
+  std::printf("nu = %.4g: critical dt %.5g (%s mode), run at %.5g: "
               "2e4 steps, block-average energy within %.2e (drift %.2e); reported energy within %.2e\n",
-              nu, t.dt(), t.dt_trans, t.dt_rot, dt, d.max_dev, d.drift, d.spread);
+              nu, t.dt, t.rotation ? "rotation" : "translation", dt, d.max_dev, d.drift, d.spread);
   EXPECT_LT(d.max_dev, 1e-3);
 }
 
@@ -143,11 +143,11 @@ TEST(Stability, StiffnessContrastOfTenThousand)
         "set group right bond 2");
   vibrate(s, 0.01);
   const auto t = estimate(s);
-  const double dt = 0.5 * t.dt();
+  const double dt = 0.5 * t.dt;
   const Drift d = run_nve(s, dt, 20000, 1000);
   std::printf("stiffness contrast 1e4: critical dt %.5g, run at %.5g: 2e4 steps, block-average "
               "energy within %.2e; reported energy within %.2e\n",
-              t.dt(), dt, d.max_dev, d.spread);
+              t.dt, dt, d.max_dev, d.spread);
   EXPECT_LT(d.max_dev, 1e-3);
 }
 
@@ -160,10 +160,10 @@ TEST(Stability, NinetyPercentOfTheEstimateStaysBounded)
   s.cmd(lattice_deck(periodic(1.0 / 7.0)));
   vibrate(s, 0.01);
   const auto t = estimate(s);
-  const Drift d = run_nve(s, 0.9 * t.dt(), 100000, 5000);
+  const Drift d = run_nve(s, 0.9 * t.dt, 100000, 5000);
   std::printf("dt = 0.9 x %.5g: 1e5 undamped steps, block-average energy within %.2e, drift "
               "%.2e; reported energy within %.2e\n",
-              t.dt(), d.max_dev, d.drift, d.spread);
+              t.dt, d.max_dev, d.drift, d.spread);
   EXPECT_LT(d.drift, 1e-3);
   EXPECT_LT(d.max_dev, 1e-3);
 }
@@ -335,10 +335,10 @@ TEST(Stability, LongRunHasBoundedDrift)
   s.cmd(lattice_deck(spec));
   vibrate(s, 0.01);
   const auto t = estimate(s);
-  const Drift d = run_nve(s, 0.5 * t.dt(), 1000000, 50000);
+  const Drift d = run_nve(s, 0.5 * t.dt, 1000000, 50000);
   std::printf("long run: 1e6 steps at 0.5 x %.5g, %lld disks: block-average energy within "
               "%.2e, drift %.2e; reported energy within %.2e\n",
-              t.dt(), (long long) s.lmp->atom->natoms, d.max_dev, d.drift, d.spread);
+              t.dt, (long long) s.lmp->atom->natoms, d.max_dev, d.drift, d.spread);
   EXPECT_LT(d.drift, 1e-3);
   EXPECT_LT(d.max_dev, 1e-3);
 }

@@ -25,7 +25,7 @@ using namespace BrittleDEM;
 
 BondBrittle::BondBrittle(LAMMPS *lmp) :
     Bond(lmp), youngs(nullptr), poisson(nullptr), thickness(nullptr), damping(nullptr),
-    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), accounting(0), dissipated(0.0), sampling(0),
+    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), overstep_error(1), accounting(0), dissipated(0.0), sampling(0),
     sample_stride(0)
 {
   writedata = 1;
@@ -41,6 +41,11 @@ BondBrittle::~BondBrittle()
     memory->destroy(thickness);
     memory->destroy(damping);
   }
+}
+
+BondBrittle *BondBrittle::of(LAMMPS *lmp)
+{
+  return lmp->force->bond ? dynamic_cast<BondBrittle *>(lmp->force->bond_match("brittle")) : nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -358,27 +363,34 @@ void BondBrittle::derive_type_constants(int t)
 }
 
 /* ----------------------------------------------------------------------
-   bond_style brittle [slots N] [guard F]
+   bond_style brittle [slots N] [guard F] [critical error|warn]
 ------------------------------------------------------------------------- */
 
 void BondBrittle::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
+    if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "slots") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword slots needs a value");
-      nslots = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nslots < 1) error->all(FLERR, "Bond style brittle: slots must be >= 1, got {}", nslots);
-      iarg += 2;
+      const bigint n = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (n < 1 || n > BrittleState::MAX_SLOTS)
+        error->all(FLERR, "Bond style brittle: slots = {} must be in [1, {}]", arg[iarg + 1],
+                   BrittleState::MAX_SLOTS);
+      nslots = (int) n;
     } else if (strcmp(arg[iarg], "guard") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword guard needs a value");
       guard = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(guard >= 0.0 && guard <= 1.0))
         error->all(FLERR, "Bond style brittle: guard = {} must be in [0, 1] (a fraction of the "
-                          "critical time step; 0 turns the check off)", guard);
-      iarg += 2;
+                          "critical time step; 0 turns the warning off)", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "critical") == 0) {
+      if (strcmp(arg[iarg + 1], "error") == 0) overstep_error = 1;
+      else if (strcmp(arg[iarg + 1], "warn") == 0) overstep_error = 0;
+      else
+        error->all(FLERR, "Bond style brittle: critical must be error or warn, got {}",
+                   arg[iarg + 1]);
     } else
       error->all(FLERR, "Bond style brittle: unknown keyword {}", arg[iarg]);
+    iarg += 2;
   }
   // the state may have to receive a data file section: create it now,
   // fix property/atom is allowed before read_data makes the box
@@ -510,17 +522,26 @@ void BondBrittle::read_restart(FILE *fp)
   }
 }
 
-// the slot count must match the stored per-atom state when it is re-created
+// the slot count must match the stored per-atom state when it is re-created;
+// the time-step policy is kept too (settings() is not called again)
 void BondBrittle::write_restart_settings(FILE *fp)
 {
-  const int have = BrittleState::slots_of(lmp);
-  fwrite(&have, sizeof(int), 1, fp);
+  const int have[2] = {BrittleState::slots_of(lmp), overstep_error};
+  fwrite(have, sizeof(int), 2, fp);
+  fwrite(&guard, sizeof(double), 1, fp);
 }
 
 void BondBrittle::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &nslots, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&nslots, 1, MPI_INT, 0, world);
+  int have[2];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, have, sizeof(int), 2, fp, nullptr, error);
+    utils::sfread(FLERR, &guard, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(have, 2, MPI_INT, 0, world);
+  MPI_Bcast(&guard, 1, MPI_DOUBLE, 0, world);
+  nslots = have[0];
+  overstep_error = have[1];
 }
 
 void BondBrittle::write_data(FILE *fp)
@@ -600,20 +621,26 @@ void BondBrittle::drop_open_cracks()
 }
 
 /* ----------------------------------------------------------------------
-   critical time step (brittle_timestep.h): every owned disk sums its
-   bonds; broken bonds keep their normal contact stiffness, since a closed
-   crack pushes with kn
+   critical time step (brittle_timestep.h): a bound from every owned
+   disk's own block of the stiffness; broken bonds keep their normal
+   contact stiffness, since a closed crack pushes with kn. Bonds of other
+   styles (bond_style hybrid) are not included: they are counted, so the
+   report can say so.
 ------------------------------------------------------------------------- */
 
-// the length of bond m of atom k before it has a reference state, by
-// minimum image, since before the first run there are no ghost atoms
-double BondBrittle::present_length(int k, int m)
+// the present direction of bond m of atom k, by minimum image (before the
+// first run there are no ghost atoms); false if the partner is not here
+bool BondBrittle::present_direction(int k, int m, double &ex, double &ey, double &l) const
 {
   const int idx = atom->map(atom->bond_atom[k][m]);
-  if (idx < 0) return 2.0 * atom->radius[k];
+  if (idx < 0) return false;
   double dx = atom->x[idx][0] - atom->x[k][0], dy = atom->x[idx][1] - atom->x[k][1], dz = 0.0;
   domain->minimum_image(dx, dy, dz);
-  return std::sqrt(dx * dx + dy * dy);
+  l = std::sqrt(dx * dx + dy * dy);
+  if (!(l > 0.0)) return false;
+  ex = dx / l;
+  ey = dy / l;
+  return true;
 }
 
 BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
@@ -623,19 +650,26 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
     double dt;
     int rank;
   } mine = {INFINITY, comm->me}, top;
-  double dts[2] = {INFINITY, INFINITY};
-  tagint atom_top = 0;
+  double found[3] = {INFINITY, 0.0, 0.0};    // dt, rotation mode, disk
+  double others = 0.0;                       // bonds of other styles, counted once per copy
   const double *rmass = atom->rmass;
   for (int k = 0; k < atom->nlocal; k++) {
     DiskFrequencies w;
     for (int m = 0; m < atom->num_bond[k]; m++) {
       const int type = atom->bond_type[k][m];
       if (type <= 0) continue;
+      if (!setflag[type]) {    // a bond of another style under bond_style hybrid
+        others += 0.5;
+        continue;
+      }
       const int s = state.find(k, atom->bond_atom[k][m]);
-      const double l0 = s >= 0 ? state.l0(k, s) : present_length(k, m);
+      double ex = 1.0, ey = 0.0, l = 2.0 * atom->radius[k];
+      const bool known = present_direction(k, m, ex, ey, l);
+      const double l0 = s >= 0 ? state.l0(k, s) : l;
       const ContactStiffness c = bond_stiffness(type, l0);
       const bool broken = s >= 0 && (state.flags(k, s) & BrittleState::BROKEN);
       if (broken && (state.flags(k, s) & BrittleState::NO_CONTACT)) continue;
+      const double kt = broken ? 0.0 : c.kt;
       // the dampers of compute(), with the partner's mass if it is here
       double cn = 0.0, ct = 0.0;
       if (damping[type] > 0.0) {
@@ -643,39 +677,62 @@ BondBrittle::TimestepEstimate BondBrittle::critical_timestep()
         cn = normal_damper(type, rmass[k], j >= 0 ? rmass[j] : rmass[k], c.kn);
         ct = broken ? 0.0 : cn * tangential_ratio[type];
       }
-      w.add_bond(c.kn, broken ? 0.0 : c.kt, l0, rmass[k], atom->radius[k], cn, ct);
+      if (known) w.add_bond(c.kn, kt, l0, ex, ey, cn, ct);
+      else w.add_bond_any_direction(c.kn, kt, l0, cn, ct);    // partner on another rank
     }
-    if (w.dt() < mine.dt) {
-      mine.dt = w.dt();
-      dts[0] = w.dt_trans();
-      dts[1] = w.dt_rot();
-      atom_top = atom->tag[k];
+    const DiskFrequencies::Bound b = w.bound(rmass[k], atom->radius[k]);
+    if (b.dt() < mine.dt) {
+      mine.dt = b.dt();
+      found[0] = b.dt();
+      found[1] = b.rotation;
+      found[2] = (double) atom->tag[k];
     }
   }
   MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  double send[3] = {dts[0], dts[1], (double) atom_top}, recv[3];
-  if (comm->me == top.rank) std::memcpy(recv, send, sizeof(send));
+  double recv[3];
+  if (comm->me == top.rank) std::memcpy(recv, found, sizeof(found));
   MPI_Bcast(recv, 3, MPI_DOUBLE, top.rank, world);
-  return {recv[0], recv[1], (tagint) recv[2]};
+  double all_others = 0.0;
+  MPI_Allreduce(&others, &all_others, 1, MPI_DOUBLE, MPI_SUM, world);
+  return {recv[0], recv[1] != 0.0, (tagint) recv[2], (bigint) std::llround(all_others)};
 }
 
+// At the setup of a run: print the bound; above it stop (unless critical
+// warn), above guard times it warn.
 void BondBrittle::report_timestep()
 {
-  if (guard <= 0.0 || update->nsteps == 0) return;    // nothing to guard in a run 0
+  if (update->nsteps == 0) return;    // nothing to guard in a run 0
   const TimestepEstimate t = critical_timestep();
-  if (!std::isfinite(t.dt())) return;    // no stiffness at all
-  const double ratio = update->dt / t.dt();
+  if (t.other_bonds > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Bond brittle: the critical time step covers bond style brittle only; {} "
+                   "bonds of other styles (bond_style hybrid) are not in it",
+                   t.other_bonds);
+  if (!std::isfinite(t.dt)) return;    // no stiffness at all
+  const double ratio = update->dt / t.dt;
+  const char *mode = t.rotation ? "rotation" : "translation";
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "Bond brittle: critical time step {:.6g} (translation {:.6g}, rotation {:.6g}; "
-                   "disk {}); timestep {:.6g} is {:.3f} of it, guard {}\n",
-                   t.dt(), t.dt_trans, t.dt_rot, t.atom, update->dt, ratio, guard);
-  if (ratio > guard && comm->me == 0)
+                   "Bond brittle: critical time step {:.6g} ({} mode of disk {}); timestep "
+                   "{:.6g} is {:.3f} of it, guard {}\n",
+                   t.dt, mode, t.atom, update->dt, ratio, guard);
+  if (ratio > 1.0 && overstep_error)
+    error->all(FLERR,
+               "Bond brittle: timestep {:.6g} is {:.4g} times the critical time step {:.6g} "
+               "({} mode of disk {}): the run would be unstable. Use a smaller timestep "
+               "(brittle/timestep 0.5 sets half the critical one), or 'bond_style brittle "
+               "critical warn' to run anyway",
+               update->dt, ratio, t.dt, mode, t.atom);
+  if (ratio > 1.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Bond brittle: timestep {:.6g} is {:.4g} times the critical time step {:.6g} "
+                   "({} mode of disk {}): the run will be unstable (critical warn)",
+                   update->dt, ratio, t.dt, mode, t.atom);
+  else if (guard > 0.0 && ratio > guard && comm->me == 0)
     error->warning(FLERR,
                    "Bond brittle: timestep {:.6g} exceeds {} of the critical time step {:.6g} "
                    "({} mode of disk {}): the run may become unstable",
-                   update->dt, guard, t.dt(), t.dt_rot < t.dt_trans ? "rotation" : "translation",
-                   t.atom);
+                   update->dt, guard, t.dt, mode, t.atom);
 }
 
 void BondBrittle::restore_state()

@@ -27,6 +27,8 @@ class BondBrittle : public Bond {
  public:
   BondBrittle(class LAMMPS *);
   ~BondBrittle() override;
+  // lmp's bond style brittle, also as a sub-style of bond_style hybrid; null if none
+  static BondBrittle *of(class LAMMPS *lmp);
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
@@ -98,9 +100,10 @@ class BondBrittle : public Bond {
   // critical time step of the bonds (brittle_timestep.h), the smallest on
   // any rank, and the disk that sets it
   struct TimestepEstimate {
-    double dt_trans, dt_rot;    // translational and rotational modes
-    tagint atom;                // the disk with the highest frequency
-    double dt() const { return dt_trans < dt_rot ? dt_trans : dt_rot; }
+    double dt;             // the bound; infinite without stiffness
+    bool rotation;         // its mode is mostly the disks' spin
+    tagint atom;           // the disk that sets it
+    bigint other_bonds;    // bonds of other styles (hybrid), not in the bound
   };
   TimestepEstimate critical_timestep();
   // print the estimate, and warn when the time step exceeds the safety
@@ -123,7 +126,8 @@ class BondBrittle : public Bond {
   int nslots;                  // state slots per atom asked for
   int any_damping;
   double max_length;           // longest reference length, for comm estimates
-  double guard;                // safety fraction of the critical step; 0: no check
+  double guard;                // safety fraction of the critical step; 0: no warning
+  int overstep_error;          // 1: a step above the critical one stops the run (critical error)
   int accounting;              // 1: accumulate the dampers' work
   double dissipated;           // damping work on all bonds, accumulated
   BrittleState state;
@@ -148,7 +152,7 @@ class BondBrittle : public Bond {
   }
   // the loads of a closed face contact; returns the dampers' power
   double apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal);
-  double present_length(int k, int m);
+  bool present_direction(int k, int m, double &ex, double &ey, double &l) const;
   void derive_type_constants(int t);
   // thickness of a bond of this type and reference length: h, or l0 if unset
   double bond_thickness(int type, double l0) const

@@ -14,6 +14,7 @@
 #include "error.h"
 #include "force.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -21,6 +22,8 @@
 using namespace LAMMPS_NS;
 
 namespace {
+constexpr int MAX_IMAGES = 100;    // periodic box lengths a segment may span
+
 // do the open segments p1-p2 and q1-q2 cross?
 bool segments_cross(const double *p1, const double *p2, const double *q1, const double *q2)
 {
@@ -31,6 +34,31 @@ bool segments_cross(const double *p1, const double *p2, const double *q1, const 
   const double d3 = side(p1, p2, q1), d4 = side(p1, p2, q2);
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
+
+// does any periodic image of the bond p -> p + r cross q1-q2? The two
+// owned copies of a bond across a periodic boundary see different images
+// of it, but the same set of images, so they decide alike.
+bool image_crosses(const double *p, const double *r, const double *q1, const double *q2,
+                   const Domain *domain)
+{
+  const int *periodic = domain->periodicity;
+  const double prd[2] = {domain->xprd, domain->yprd};
+  int lo[2] = {0, 0}, hi[2] = {0, 0};
+  for (int d = 0; d < 2; d++) {
+    if (!periodic[d]) continue;
+    // the shifts that bring the bond's extent over the segment's
+    const double bmin = std::min(p[d], p[d] + r[d]), bmax = std::max(p[d], p[d] + r[d]);
+    lo[d] = (int) std::floor((std::min(q1[d], q2[d]) - bmax) / prd[d]);
+    hi[d] = (int) std::ceil((std::max(q1[d], q2[d]) - bmin) / prd[d]);
+  }
+  for (int a = lo[0]; a <= hi[0]; a++)
+    for (int b = lo[1]; b <= hi[1]; b++) {
+      const double p1[2] = {p[0] + a * prd[0], p[1] + b * prd[1]};
+      const double p2[2] = {p1[0] + r[0], p1[1] + r[1]};
+      if (segments_cross(p1, p2, q1, q2)) return true;
+    }
+  return false;
+}
 }    // namespace
 
 void BrittleCrack::command(int narg, char **arg)
@@ -38,7 +66,7 @@ void BrittleCrack::command(int narg, char **arg)
   if (narg != 4 && narg != 6)
     error->all(FLERR, "Illegal brittle/crack command: expected 'brittle/crack x1 y1 x2 y2 "
                       "[contact yes|no|face]'");
-  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
+  auto *bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Brittle/crack requires bond_style brittle");
   if (!domain->box_exist) error->all(FLERR, "Brittle/crack before the simulation box is defined");
   const double q1[2] = {utils::numeric(FLERR, arg[0], false, lmp),
@@ -55,6 +83,14 @@ void BrittleCrack::command(int narg, char **arg)
     else if (strcmp(arg[5], "yes") != 0)
       error->all(FLERR, "Brittle/crack: contact must be yes, no or face, got {}", arg[5]);
   }
+  for (double v : {q1[0], q1[1], q2[0], q2[1]})
+    if (!std::isfinite(v)) error->all(FLERR, "Brittle/crack: segment coordinate {} is not finite", v);
+  // periodic images of a bond are tried over the segment's extent: keep it sane
+  const double prd[2] = {domain->xprd, domain->yprd};
+  for (int d = 0; d < 2; d++)
+    if (domain->periodicity[d] && std::fabs(q2[d] - q1[d]) > MAX_IMAGES * prd[d])
+      error->all(FLERR, "Brittle/crack: the segment spans {:.3g} periodic box lengths along {}, "
+                        "more than {}", std::fabs(q2[d] - q1[d]) / prd[d], d ? 'y' : 'x', MAX_IMAGES);
   // the unit normal of the segment, for contact face
   const double len = std::hypot(q2[0] - q1[0], q2[1] - q1[1]);
   if (len <= 0.0) error->all(FLERR, "Brittle/crack: the segment has zero length");
@@ -73,7 +109,8 @@ void BrittleCrack::command(int narg, char **arg)
     counts[1] += nbonds - n;
     for (int q = 0; q < n; q++) {
       const int b = bonds[q].partner;
-      if (!segments_cross(x[k], x[b], q1, q2)) continue;
+      const double r[2] = {x[b][0] - x[k][0], x[b][1] - x[k][1]};
+      if (!image_crosses(x[k], r, q1, q2, domain)) continue;
       if (face) bond->cut_face(k, b, nx, ny);
       else bond->flag_bond(k, tag[b], flags);
       if (tag[k] < tag[b]) counts[0] += 1.0;

@@ -31,6 +31,7 @@ class BrittleState {
   static constexpr const char *FIX_ID = "BRITTLE_STATE";
   static constexpr const char *ARRAY_NAME = "brittle_state";
   static constexpr int DEFAULT_SLOTS = 6;
+  static constexpr int MAX_SLOTS = 64;    // bonds per atom the state can hold
 
   // BROKEN: no cohesion, a compression-only contact unless NO_CONTACT;
   // DROPPED: a broken bond whose crack opened wide, removed from the bond

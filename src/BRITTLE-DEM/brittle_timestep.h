@@ -1,27 +1,31 @@
 /* -*- c++ -*- ----------------------------------------------------------
    BRITTLE-DEM: critical time step of velocity Verlet for bonded disks.
 
-   Pure functions, no LAMMPS types. Each disk accumulates its bonds:
-     translation  w_t^2 = sum_b (kn_b + kt_b / 3) / m
-     rotation     w_r^2 = sum_b kt_b l0_b^2 / (2 I),   I = m r^2 / 2 (a disc)
-   and the critical step is dt_c = 2 / max(w_t, w_r).
-   For a uniform hexagonal lattice (6 bonds) these are the highest
-   frequencies of the two branches, (6 kn + 2 kt) / m at the zone edge and
-   3 kt l0^2 / I at the zone centre (uniform spin of every disk); the
-   exact maximum of the coupled x, y, theta dispersion lies within 1% of
-   the larger of the two (checked in tests/test_timestep.cpp).
+   Pure functions, no LAMMPS types. A bond's energy is
+     U = kn dn^2/2 + kt dt^2/2,  dn = e.(u_j - u_i),
+     dt = [t.u_j - (l0/2) th_j] - [t.u_i + (l0/2) th_i]   (linearised),
+   each bracket a function of one disk's own (x, y, theta). With
+   (a - b)^2 <= 2 a^2 + 2 b^2, the energy of any motion is at most twice
+   the sum over disks of the energy that disk's motion alone stores, so
 
-   Damping: the bonds' dampers (cn along e, ct along t) have the structure
-   of the stiffness, so the same two modes have the decay rates
-     translation  c_t = sum_b (cn_b + ct_b / 3) / m
-     rotation     c_r = sum_b ct_b l0_b^2 / (2 I)
-   and modal damping ratios zeta = c / (2 w). LAMMPS's velocity Verlet,
-   whose forces at step n+1 see the half-step velocities, is then stable
-   for w dt < 2 (sqrt(1 + zeta^2) - zeta): its amplification matrix
-   reaches spectral radius 1 there (an exact result for one mode, derived
-   numerically and checked in tests/decks/in.guard's damped cases). The
-   dampers are stiffness-like (c ~ sqrt(m k)), so zeta grows with w: a
-   bond damping fraction 0.3 already halves the highest mode's limit.
+     w_max^2 <= 2 max_i lambda_max(M_i^-1/2 K_ii M_i^-1/2),
+
+   K_ii the disk's own 3x3 block of the stiffness in (x, y, theta) and
+   M_i = diag(m, m, I), I = m r^2/2 (a disc). This is a true upper bound
+   for any bond network: chains, free edges, single bonds, broken bonds.
+   It is exact for a chain's zone-edge mode and for the spin mode of a
+   hexagonal lattice, which limits the step there for nu < 0.2; for
+   0.2 < nu < 1/3 it is at most 8% (in dt) below the lattice's true limit.
+
+   Damping: the dampers (cn along e, ct along t) have the stiffness's
+   structure, so the same argument bounds the modal damping rate by
+   c_max = 2 lambda_max(M_i^-1/2 C_ii M_i^-1/2). LAMMPS's velocity Verlet,
+   whose forces at step n+1 see the half-step velocities, is stable for
+   w dt < 2 (sqrt(1 + zeta^2) - zeta), zeta = c / (2 w) (exact for one
+   mode, tests/test_timestep.cpp); that limit falls with both w and c, so
+   w_max and c_max give a step below every mode's limit. (For dampers not
+   proportional to the stiffness the modes couple; the bound is then a
+   very good estimate rather than a proof.)
 ------------------------------------------------------------------------- */
 
 #ifndef BRITTLE_TIMESTEP_H
@@ -42,25 +46,119 @@ inline double critical_step(double w2, double c = 0.0)
   return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;
 }
 
-// squared angular frequencies and damping rates of one disk from its bonds
-struct DiskFrequencies {
-  double trans2 = 0.0, rot2 = 0.0;
-  double trans_c = 0.0, rot_c = 0.0;
+// a symmetric 3x3 matrix in (x, y, theta)
+struct Sym3 {
+  double xx = 0.0, xy = 0.0, yy = 0.0, xt = 0.0, yt = 0.0, tt = 0.0;
+};
 
-  void add_bond(double kn, double kt, double l0, double m, double r, double cn = 0.0,
+// largest eigenvalue of a symmetric 3x3 matrix (trigonometric closed form),
+// and the share of its eigenvector in the third component (theta)
+struct Eigen3Top {
+  double value;
+  double theta_share;
+};
+
+inline Eigen3Top largest_eigen(const Sym3 &a)
+{
+  const double q = (a.xx + a.yy + a.tt) / 3.0;
+  const double off = a.xy * a.xy + a.xt * a.xt + a.yt * a.yt;
+  const double p2 = (a.xx - q) * (a.xx - q) + (a.yy - q) * (a.yy - q) + (a.tt - q) * (a.tt - q) +
+      2.0 * off;
+  double lam;
+  if (!(p2 > 0.0)) {
+    lam = q;    // a multiple of the identity
+  } else {
+    const double p = std::sqrt(p2 / 6.0);
+    const double bxx = (a.xx - q) / p, byy = (a.yy - q) / p, btt = (a.tt - q) / p;
+    const double bxy = a.xy / p, bxt = a.xt / p, byt = a.yt / p;
+    double r = 0.5 * (bxx * (byy * btt - byt * byt) - bxy * (bxy * btt - byt * bxt) +
+                      bxt * (bxy * byt - byy * bxt));
+    r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
+    lam = q + 2.0 * p * std::cos(std::acos(r) / 3.0);
+  }
+  // eigenvector: the largest cross product of two rows of (a - lam I)
+  const double r0[3] = {a.xx - lam, a.xy, a.xt}, r1[3] = {a.xy, a.yy - lam, a.yt},
+               r2[3] = {a.xt, a.yt, a.tt - lam};
+  const double *rows[3][2] = {{r0, r1}, {r0, r2}, {r1, r2}};
+  double best[3] = {0.0, 0.0, 1.0}, best_n = 0.0;
+  for (auto &pr : rows) {
+    const double *u = pr[0], *v = pr[1];
+    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+    const double n = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    if (n > best_n) {
+      best_n = n;
+      for (int k = 0; k < 3; k++) best[k] = c[k];
+    }
+  }
+  // a repeated top eigenvalue leaves every cross product ~0: any vector of
+  // its space will do, and theta's share is then read off the diagonal
+  const double share = best_n > 0.0 ? best[2] * best[2] / best_n : (a.tt >= lam ? 1.0 : 0.0);
+  return {lam, share};
+}
+
+// The bound of one disk: its own blocks of the stiffness and damping.
+struct DiskFrequencies {
+  Sym3 k, c;    // not yet mass-scaled
+
+  // a bond along the unit vector (ex, ey) from the disk, reference length
+  // l0 (lever l0/2 of the tangential force), stiffnesses and dampers
+  void add_bond(double kn, double kt, double l0, double ex, double ey, double cn = 0.0,
                 double ct = 0.0)
   {
-    const double I = disc_inertia(m, r);
-    trans2 += (kn + kt / 3.0) / m;
-    rot2 += kt * l0 * l0 / (2.0 * I);
-    trans_c += (cn + ct / 3.0) / m;
-    rot_c += ct * l0 * l0 / (2.0 * I);
+    add(k, kn, kt, 0.5 * l0, ex, ey);
+    add(c, cn, ct, 0.5 * l0, ex, ey);
   }
-  double dt_trans() const { return critical_step(trans2, trans_c); }
-  double dt_rot() const { return critical_step(rot2, rot_c); }
-  double dt() const { return std::fmin(dt_trans(), dt_rot()); }
-  double max2() const { return trans2 > rot2 ? trans2 : rot2; }
-  bool rotation_limits() const { return dt_rot() < dt_trans(); }
+  // a bond whose direction is unknown (its partner is not on this rank):
+  // kn (e.u)^2 + kt (t.u + L th)^2 <= max(kn, 2 kt) |u|^2 + 2 kt L^2 th^2
+  void add_bond_any_direction(double kn, double kt, double l0, double cn = 0.0, double ct = 0.0)
+  {
+    add_diagonal(k, std::fmax(kn, 2.0 * kt), 2.0 * kt * 0.25 * l0 * l0);
+    add_diagonal(c, std::fmax(cn, 2.0 * ct), 2.0 * ct * 0.25 * l0 * l0);
+  }
+  // the bound for mass m and disc radius r
+  struct Bound {
+    double w2, c;        // bounds on w^2 and on the damping rate
+    bool rotation;       // the top mode is mostly spin
+    double dt() const { return critical_step(w2, c); }
+  };
+  Bound bound(double m, double r) const
+  {
+    const double I = disc_inertia(m, r);
+    const Eigen3Top kw = largest_eigen(scaled(k, m, I));
+    const Eigen3Top cw = largest_eigen(scaled(c, m, I));
+    return {2.0 * kw.value, 2.0 * cw.value, kw.theta_share > 0.5};
+  }
+
+ private:
+  static void add(Sym3 &s, double a_n, double a_t, double lever, double ex, double ey)
+  {
+    const double tx = -ey, ty = ex;
+    s.xx += a_n * ex * ex + a_t * tx * tx;
+    s.xy += a_n * ex * ey + a_t * tx * ty;
+    s.yy += a_n * ey * ey + a_t * ty * ty;
+    s.xt += a_t * lever * tx;
+    s.yt += a_t * lever * ty;
+    s.tt += a_t * lever * lever;
+  }
+  static void add_diagonal(Sym3 &s, double uu, double tt)
+  {
+    s.xx += uu;
+    s.yy += uu;
+    s.tt += tt;
+  }
+  static Sym3 scaled(const Sym3 &s, double m, double I)
+  {
+    const double rm = 1.0 / m, rmi = 1.0 / std::sqrt(m * I), ri = 1.0 / I;
+    Sym3 o;
+    o.xx = s.xx * rm;
+    o.xy = s.xy * rm;
+    o.yy = s.yy * rm;
+    o.xt = s.xt * rmi;
+    o.yt = s.yt * rmi;
+    o.tt = s.tt * ri;
+    return o;
+  }
 };
 
 }    // namespace BrittleDEM

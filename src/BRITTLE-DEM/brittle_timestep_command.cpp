@@ -19,18 +19,18 @@ void BrittleTimestep::command(int narg, char **arg)
 {
   if (narg != 1) error->all(FLERR, "Illegal brittle/timestep command: expected 'brittle/timestep F'");
   const double fraction = utils::numeric(FLERR, arg[0], false, lmp);
-  if (!(fraction > 0.0))
-    error->all(FLERR, "Brittle/timestep: F = {} must be > 0 (a fraction of the critical step)",
+  if (!(fraction > 0.0) || !std::isfinite(fraction))
+    error->all(FLERR, "Brittle/timestep: F = {} must be finite and > 0 (a fraction of the critical step)",
                fraction);
   if (!domain->box_exist) error->all(FLERR, "Brittle/timestep: no atoms yet, create them first");
-  auto *bond = dynamic_cast<BondBrittle *>(force->bond);
+  auto *bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Brittle/timestep requires bond_style brittle");
   const BondBrittle::TimestepEstimate t = bond->critical_timestep();
-  if (!std::isfinite(t.dt()))
+  if (!std::isfinite(t.dt))
     error->all(FLERR, "Brittle/timestep: the bonds have no stiffness, no critical time step");
-  const double dt = fraction * t.dt();
+  const double dt = fraction * t.dt;
   if (comm->me == 0)
     utils::logmesg(lmp, "Brittle/timestep: {} x critical time step {:.6g} (disk {}) = {:.6g}\n",
-                   fraction, t.dt(), t.atom, dt);
+                   fraction, t.dt, t.atom, dt);
   input->one(fmt::format("timestep {:.17g}", dt));
 }

@@ -39,7 +39,7 @@ ComputeBrittleEnergy::~ComputeBrittleEnergy()
 
 void ComputeBrittleEnergy::init()
 {
-  bond = dynamic_cast<BondBrittle *>(force->bond);
+  bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Compute brittle/energy requires bond_style brittle");
   bond->request_energy_accounting();
 }

@@ -5,6 +5,7 @@
 #include "fix_brittle_boundary.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "update.h"
 
@@ -103,8 +104,10 @@ double FixBrittleBoundary::compute_vector(int n)
   return n < 2 ? reaction[n] : work_done;
 }
 
+// (called on every rank; only rank 0 holds the file)
 void FixBrittleBoundary::write_restart(FILE *fp)
 {
+  if (comm->me != 0) return;
   const double list[2] = {work_done, power};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);

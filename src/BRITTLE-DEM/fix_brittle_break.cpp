@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -36,12 +38,12 @@ BondSample sample(const BondBrittle::DiskBond &b)
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [rule all|worst]
-       [contact yes|no] [pairs intact|any] [file FILE]
+       [contact yes|no] [pairs intact|any] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), rule(ALL), contact(1), intact_pairs_only(1),
-    record(nullptr), bond(nullptr),
+    file_mode(FILE_AUTO), restarted(false), record(nullptr), bond(nullptr),
     peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
 {
   if (narg < 6)
@@ -98,6 +100,15 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       file = arg[iarg + 1];
       iarg += 2;
+    } else if (key == "file/mode") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "auto") == 0) file_mode = FILE_AUTO;
+      else if (strcmp(arg[iarg + 1], "new") == 0) file_mode = FILE_NEW;
+      else if (strcmp(arg[iarg + 1], "continue") == 0) file_mode = FILE_CONTINUE;
+      else
+        error->all(FLERR, "Fix brittle/break: file/mode must be auto, new or continue, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR, "Fix brittle/break: unknown keyword {}", key);
   }
@@ -105,15 +116,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     if (kic[t] <= 0.0)
       error->all(FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
 
-  if (file && strcmp(file, "none") == 0) file = nullptr;    // decks may pass -var through
-  if (file && comm->me == 0) {
-    record = fopen(file, "w");
-    if (!record) error->one(FLERR, "Fix brittle/break: cannot open rupture file {}", file);
-    fputs("# BRITTLE-DEM ruptures: step id1 id2 xmid ymid K_tt K_tt/K_IC disk other\n"
-          "# disk: the disk of the pair that reached K_IC; other: the partner of its other bond\n",
-          record);
-  }
-
+  if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
   size_vector = 5;
   restart_global = 1;
@@ -143,9 +146,57 @@ int FixBrittleBreak::setmask()
 
 void FixBrittleBreak::init()
 {
-  bond = dynamic_cast<BondBrittle *>(force->bond);
+  bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples();    // the criterion reads the bonds of the last force computation
+  if (!record_path.empty() && !record && comm->me == 0) open_record();
+}
+
+/* ----------------------------------------------------------------------
+   the rupture file, opened at the first init, once restart() has told
+   whether this run continues one from a restart file. Continuing keeps
+   the records up to the present step (those beyond it belong to the run
+   past the checkpoint, e.g. one that was killed) and appends to them.
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::open_record()
+{
+  const char *name = record_path.c_str();
+  const bool keep = file_mode == FILE_CONTINUE || (file_mode == FILE_AUTO && restarted);
+  long kept = 0, dropped = 0;
+  if (keep) {
+    if (FILE *old = fopen(name, "r")) {
+      const std::string tmp = record_path + ".tmp";
+      FILE *out = fopen(tmp.c_str(), "w");
+      if (!out) error->one(FLERR, "Fix brittle/break: cannot write {}", tmp);
+      char line[1024];
+      while (fgets(line, sizeof(line), old)) {
+        const bool comment = line[0] == '#';
+        if (!comment && std::strtoll(line, nullptr, 10) > update->ntimestep) {
+          dropped++;
+          continue;
+        }
+        kept += !comment;
+        fputs(line, out);
+      }
+      fclose(old);
+      fclose(out);
+      if (std::rename(tmp.c_str(), name) != 0)
+        error->one(FLERR, "Fix brittle/break: cannot replace rupture file {}", name);
+      record = fopen(name, "a");
+    }
+  }
+  if (!record) {
+    record = fopen(name, "w");
+    if (record)
+      fputs("# BRITTLE-DEM ruptures: step id1 id2 xmid ymid K_tt K_tt/K_IC disk other\n"
+            "# disk: the disk of the pair that reached K_IC; other: the partner of its other bond\n",
+            record);
+  }
+  if (!record) error->one(FLERR, "Fix brittle/break: cannot open rupture file {}", name);
+  if (keep)
+    utils::logmesg(lmp, "Fix brittle/break: rupture file {} continued at step {}: {} records "
+                        "kept, {} later ones dropped\n", name, update->ntimestep, kept, dropped);
 }
 
 // outputs at the start of a run, without breaking
@@ -333,8 +384,10 @@ double FixBrittleBreak::released_energy() const
 }
 
 // the released energy continues across restarts
+// (called on every rank; only rank 0 holds the file)
 void FixBrittleBreak::write_restart(FILE *fp)
 {
+  if (comm->me != 0) return;
   const int size = sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(&released_total, sizeof(double), 1, fp);
@@ -342,6 +395,7 @@ void FixBrittleBreak::write_restart(FILE *fp)
 
 void FixBrittleBreak::restart(char *buf)
 {
+  restarted = true;
   std::memcpy(&released_total, buf, sizeof(double));
   stats[4] = released_total;
 }

@@ -18,6 +18,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #include "fix.h"
 
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -53,10 +54,14 @@ class FixBrittleBreak : public Fix {
 
  private:
   enum Rule { ALL, WORST };
+  enum FileMode { FILE_AUTO, FILE_NEW, FILE_CONTINUE };
   double *kic;           // K_IC per bond type
   Rule rule;
   int contact;
   int intact_pairs_only;    // pairs with a broken bond are skipped (MODEL convention)
+  FileMode file_mode;
+  bool restarted;         // the fix's state came from a restart file
+  std::string record_path;
   FILE *record;
   class BondBrittle *bond;
   BrittleState state;
@@ -69,7 +74,7 @@ class FixBrittleBreak : public Fix {
   void check(bool allow_break);
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
-  void count_bonds();
+  void open_record();
 };
 
 }    // namespace LAMMPS_NS

@@ -33,7 +33,7 @@ int FixBrittleRotation::setmask()
 void FixBrittleRotation::init()
 {
   if (!state.bind(lmp)) error->all(FLERR, "Fix {} needs the per-atom state of bond brittle", style);
-  bond = dynamic_cast<BondBrittle *>(force->bond);
+  bond = BondBrittle::of(lmp);
 }
 
 void FixBrittleRotation::setup_pre_neighbor()

@@ -40,7 +40,7 @@ template <typename T> Compute *compute_creator(LAMMPS *lmp, int narg, char **arg
 
 void LAMMPS_NS::brittle_dem_register(LAMMPS *lmp)
 {
-  if (!lmp->force || !lmp->modify || !lmp->input) return;
+  if (!lmp || !lmp->force || !lmp->modify || !lmp->input) return;
 #define BOND_CLASS
 #define BondStyle(key, Class) (*lmp->force->bond_map)[#key] = &bond_creator<Class>;
 #include "brittle_styles_bond.h"
@@ -69,7 +69,7 @@ void LAMMPS_NS::brittle_dem_register(LAMMPS *lmp)
 
 bool LAMMPS_NS::brittle_dem_registered(LAMMPS *lmp)
 {
-  return lmp->force && lmp->force->bond_map->count("brittle") > 0;
+  return lmp && lmp->force && lmp->force->bond_map->count("brittle") > 0;
 }
 
 extern "C" void brittle_dem_register_c(void *lmp)
