@@ -56,8 +56,30 @@ bad_input(nu_above_third "-var;nu;0.35" "ERROR: Bond coeff brittle: nu = 0.35 is
 bad_input(nu_0.34_refused "-var;nu;0.34" "ERROR: Bond coeff brittle: nu = 0.34 is outside \\(-1, 1/3\\]")
 set_tests_properties(bad_input_nu_0.34_refused PROPERTIES LABELS stability)
 bad_input(nu_minus_one "-var;nu;-1" "ERROR: Bond coeff brittle: nu = -1 is outside \\(-1, 1/3\\]")
-bad_input(negative_E "-var;E;-5" "ERROR: Bond coeff brittle: E = -5 must be > 0")
-bad_input(negative_damp "-var;damp;-0.1" "ERROR: Bond coeff brittle: damp = -0.1 must be >= 0")
+bad_input(negative_E "-var;E;-5" "ERROR: Bond coeff brittle: E = -5 must be finite and > 0")
+bad_input(negative_damp "-var;damp;-0.1" "ERROR: Bond coeff brittle: damp = -0.1 must be finite and >= 0")
+# infinite and overflowing values are refused, naming the value (issue 13, item 8)
+bad_input(infinite_E "-var;E;1e400" "ERROR: Bond coeff brittle: E = 1e400 must be finite and > 0")
+bad_input(huge_E_overflows_kn "-var;E;1e308;-var;extra;h 1e10"
+  "ERROR: Bond coeff brittle: E = 1e308 and nu = 0.142857142857 give a contact stiffness kn = inf that is not finite")
+bad_input(infinite_h "-var;extra;h 1e400" "ERROR: Bond coeff brittle: thickness h = 1e400 must be finite and > 0")
+bad_input(infinite_damp "-var;damp;1e400" "ERROR: Bond coeff brittle: damp = 1e400 must be finite and >= 0")
+bad_input(huge_slots "-var;bondargs;slots 100000000000000000000"
+  "ERROR: Bond style brittle: slots = 100000000000000000000 must be in \\[1, 64\\]")
+bad_input(infinite_guard "-var;bondargs;guard 1e400" "ERROR: Bond style brittle: guard = 1e400 must be in \\[0, 1\\]")
+bad_input(critical_keyword "-var;bondargs;critical maybe" "ERROR: Bond style brittle: critical must be error or warn, got maybe")
+bad_input(infinite_kic "-var;fixbreak;fix b all brittle/break 1 kic 1e400"
+  "ERROR: Fix brittle/break: kic = 1e400 must be finite and > 0")
+bad_input(infinite_boundary_velocity "-var;cmd;fix w all brittle/boundary 1e400 NULL"
+  "ERROR: Fix brittle/boundary: vx = 1e400 is not finite")
+bad_input(negative_infinite_boundary_velocity "-var;cmd;fix w all brittle/boundary NULL -1e400"
+  "ERROR: Fix brittle/boundary: vy = -1e400 is not finite")
+bad_input(boundary_velocity_beyond_a_radius_per_step "-var;cmd;fix w all brittle/boundary 1e10 NULL"
+  "ERROR: Fix w brittle/boundary: vx = 1e\\+10 moves the group 2e\\+07 disk radii per time step \\(0.001\\); at most 1 is possible")
+bad_input(infinite_timestep_fraction "-var;cmd;brittle/timestep 1e400"
+  "ERROR: Brittle/timestep: F = 1e400 must be finite and > 0")
+bad_input(infinite_crack_coordinate "-var;cmd;brittle/crack 0 -1e400 1 1"
+  "ERROR: Brittle/crack: segment coordinate -inf is not finite")
 bad_input(unknown_keyword "-var;extra;stiff 3" "ERROR: Bond coeff brittle: unknown keyword stiff")
 bad_input(dimension_3 "-var;dim;3" "ERROR: Bond style brittle is a 2D model: it requires 'dimension 2'")
 bad_input(no_sphere_attributes "-var;style;bond;-var;sphere;0"
@@ -110,7 +132,7 @@ add_test(NAME pair_criterion COMMAND test_pair_criterion)
 brittle_gtest(test_fix_brittle_break)
 add_test(NAME fix_brittle_break COMMAND test_fix_brittle_break)
 bad_input(break_needs_kic "-var;fixbreak;fix b all brittle/break 1" "ERROR: Illegal fix brittle/break command")
-bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "ERROR: Fix brittle/break: kic = -1 must be > 0")
+bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "ERROR: Fix brittle/break: kic = -1 must be finite and > 0")
 bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "ERROR: Fix brittle/break: rule must be all or worst, got some")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 
@@ -121,6 +143,9 @@ add_test(NAME example_tension_panels COMMAND test_example_panels)
 brittle_gtest(test_example_kfield)
 target_compile_definitions(test_example_kfield PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME example_boundary_layer COMMAND test_example_kfield)
+
+brittle_gtest(test_bookkeeping)
+add_test(NAME bookkeeping COMMAND test_bookkeeping)
 
 brittle_gtest(test_energy_account)
 add_test(NAME energy_account COMMAND test_energy_account)

@@ -413,7 +413,8 @@ void BondBrittle::coeff(int narg, char **arg)
   const double E = utils::numeric(FLERR, arg[1], false, lmp);
   const double nu = utils::numeric(FLERR, arg[2], false, lmp);
   double h = 0.0, zeta = 0.0;
-  if (!(E > 0.0)) error->all(FLERR, "Bond coeff brittle: E = {} must be > 0", E);
+  if (!(E > 0.0) || !std::isfinite(E))
+    error->all(FLERR, "Bond coeff brittle: E = {} must be finite and > 0", arg[1]);
   if (!poisson_ratio_representable(nu))
     error->all(FLERR,
                "Bond coeff brittle: nu = {} is outside (-1, 1/3], the range a hexagonal "
@@ -426,16 +427,23 @@ void BondBrittle::coeff(int narg, char **arg)
     if (iarg + 2 > narg) error->all(FLERR, "Bond coeff brittle: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "h") == 0) {
       h = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(h > 0.0)) error->all(FLERR, "Bond coeff brittle: thickness h = {} must be > 0", h);
+      if (!(h > 0.0) || !std::isfinite(h))
+        error->all(FLERR, "Bond coeff brittle: thickness h = {} must be finite and > 0", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "damp") == 0) {
       zeta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(zeta >= 0.0))
-        error->all(FLERR, "Bond coeff brittle: damp = {} must be >= 0 (fraction of critical)", zeta);
+      if (!(zeta >= 0.0) || !std::isfinite(zeta))
+        error->all(FLERR, "Bond coeff brittle: damp = {} must be finite and >= 0 (fraction of "
+                          "critical)", arg[iarg + 1]);
     } else
       error->all(FLERR, "Bond coeff brittle: unknown keyword {}", arg[iarg]);
     iarg += 2;
   }
 
+  // kn = E h / (sqrt3 (1 - nu)) must be a number too (h defaults to l0)
+  const ContactStiffness k = hex_lattice_stiffness(E, nu, h > 0.0 ? h : 1.0);
+  if (!std::isfinite(k.kn) || !std::isfinite(k.kt))
+    error->all(FLERR, "Bond coeff brittle: E = {} and nu = {} give a contact stiffness kn = {} "
+                      "that is not finite", arg[1], arg[2], k.kn);
   for (int t = ilo; t <= ihi; t++) {
     youngs[t] = E;
     poisson[t] = nu;
@@ -469,11 +477,17 @@ void BondBrittle::init_style()
                       "use 'comm_modify vel yes'");
 
   restore_state();
+  // the state is keyed by atom IDs: follow a reset_atom_ids first
+  int ifix = modify->find_fix(FixBrittleRotation::FIX_ID);
+  if (ifix >= 0) dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->rekey_state();
   check_state_rows();
-  if (modify->find_fix(FixBrittleRotation::FIX_ID) < 0)
+  if (ifix < 0) {
     modify->add_fix(fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
+    ifix = modify->find_fix(FixBrittleRotation::FIX_ID);
+  }
   state.bind(lmp);
   collect_stale_slots();
+  dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->record_ids();
 
   double rmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);

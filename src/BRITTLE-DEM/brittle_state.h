@@ -104,10 +104,12 @@ class BrittleState {
   void clear_slot(int i, int s) { std::memset(slot(i, s), 0, 6 * sizeof(int)); }
 
   tagint partner(int i, int s) const { return slot(i, s)[0]; }
+  void set_partner(int i, int s, tagint p) { slot(i, s)[0] = (int) p; }
   int flags(int i, int s) const { return slot(i, s)[1]; }
   void set_flags(int i, int s, int f) { slot(i, s)[1] = f; }
   double l0(int i, int s) const { return get_double(slot(i, s) + 2); }
   double a0(int i, int s) const { return get_double(slot(i, s) + 4); }
+  void set_a0(int i, int s, double v) { put_double(slot(i, s) + 4, v); }
 
   int nslots = 0;
 

@@ -21,7 +21,7 @@ void BrittleTimestep::command(int narg, char **arg)
   const double fraction = utils::numeric(FLERR, arg[0], false, lmp);
   if (!(fraction > 0.0) || !std::isfinite(fraction))
     error->all(FLERR, "Brittle/timestep: F = {} must be finite and > 0 (a fraction of the critical step)",
-               fraction);
+               arg[0]);
   if (!domain->box_exist) error->all(FLERR, "Brittle/timestep: no atoms yet, create them first");
   auto *bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Brittle/timestep requires bond_style brittle");

@@ -9,6 +9,8 @@
 #include "error.h"
 #include "update.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -27,6 +29,8 @@ FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
   for (int c = 0; c < 2; c++) {
     held[c] = strcmp(arg[3 + c], "NULL") != 0;
     velocity[c] = held[c] ? utils::numeric(FLERR, arg[3 + c], false, lmp) : 0.0;
+    if (!std::isfinite(velocity[c]))
+      error->all(FLERR, "Fix brittle/boundary: v{} = {} is not finite", c ? 'y' : 'x', arg[3 + c]);
     reaction[c] = 0.0;
   }
   if (!held[0] && !held[1])
@@ -57,8 +61,22 @@ void FixBrittleBoundary::init()
         if (held[c]) v[i][c] = velocity[c];
 }
 
+// a held component that moves the group by more than a disk radius in
+// one step is beyond anything the contacts can resolve: the run would stop
+// later as "unstable", blaming the time step
 void FixBrittleBoundary::setup(int)
 {
+  double rmin = INFINITY, all;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->radius_flag) rmin = std::min(rmin, atom->radius[i]);
+  MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  for (int c = 0; c < 2; c++)
+    if (held[c] && std::isfinite(all) && std::fabs(velocity[c]) * update->dt > all)
+      error->all(FLERR,
+                 "Fix {} brittle/boundary: v{} = {} moves the group {:.3g} disk radii per time "
+                 "step ({}); at most 1 is possible (|v| dt <= r = {})",
+                 id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,
+                 update->dt, all);
   hold(false);
 }
 

@@ -34,6 +34,29 @@ BondSample sample(const BondBrittle::DiskBond &b)
 {
   return {b.ex, b.ey, b.N, b.T, b.dn, b.dt};
 }
+
+// the first n (at most MAX_BONDS) bonds in counter-clockwise order
+// (insertion sort: at most a few); returns their count
+int sort_by_angle(const BondBrittle::DiskBond *bonds, int n, int *order)
+{
+  const int nb = std::min(n, MAX_BONDS);
+  for (int q = 0; q < nb; q++) {
+    int r = q;
+    while (r > 0 && bonds[order[r - 1]].angle > bonds[q].angle) {
+      order[r] = order[r - 1];
+      r--;
+    }
+    order[r] = q;
+  }
+  return nb;
+}
+
+// the angle from bond a to the next bond b counter-clockwise, in [0, 2 pi)
+double gap_between(const BondBrittle::DiskBond &a, const BondBrittle::DiskBond &b)
+{
+  const double gap = b.angle - a.angle;
+  return gap < 0.0 ? gap + 2.0 * PI : gap;
+}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -67,7 +90,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     if (key == "kic") {
       need(1);
       const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(v > 0.0)) error->all(FLERR, "Fix brittle/break: kic = {} must be > 0", v);
+      if (!(v > 0.0) || !std::isfinite(v))
+        error->all(FLERR, "Fix brittle/break: kic = {} must be finite and > 0", arg[iarg + 1]);
       for (int t = 1; t <= ntypes; t++) kic[t] = v;
       iarg += 2;
     } else if (key == "kic/type") {
@@ -75,7 +99,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       int lo, hi;
       utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, lo, hi, error);
       const double v = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(v > 0.0)) error->all(FLERR, "Fix brittle/break: kic/type value {} must be > 0", v);
+      if (!(v > 0.0) || !std::isfinite(v))
+        error->all(FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
       for (int t = lo; t <= hi; t++) kic[t] = v;
       iarg += 3;
     } else if (key == "rule") {
@@ -203,6 +228,131 @@ void FixBrittleBreak::open_record()
 void FixBrittleBreak::setup(int)
 {
   check(false);
+  warn_about_lattice();
+}
+
+/* ----------------------------------------------------------------------
+   counts of owned disk k's bonds from the state, which keeps the bonds
+   dropped from the topology (once each, on the smaller ID): broken, or
+   intact if they still act (delete_bonds turns bonds off: type <= 0)
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::count_slots(int k, double *counts)
+{
+  const tagint *tag = atom->tag;
+  bool any_off = false;
+  for (int m = 0; m < atom->num_bond[k]; m++) any_off |= atom->bond_type[k][m] <= 0;
+  int nbonds = 0, nbroken = 0;
+  for (int q = 0; q < state.nslots; q++) {
+    const tagint p = state.partner(k, q);
+    if (p == 0) continue;
+    const bool broken = state.flags(k, q) & BrittleState::BROKEN;
+    bool off = false;
+    if (any_off && !broken)
+      for (int m = 0; m < atom->num_bond[k]; m++)
+        if (atom->bond_atom[k][m] == p) off = atom->bond_type[k][m] <= 0;
+    if (off) continue;    // neither intact nor broken: the user turned it off
+    nbonds++;
+    nbroken += broken;
+    if (tag[k] < p) counts[broken ? 1 : 0] += 1.0;
+  }
+  if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
+}
+
+// whether owned disk k's copy of its bond to partner is broken now: another
+// fix brittle/break may have broken it since the forces were sampled
+bool FixBrittleBreak::broken_now(int k, tagint partner) const
+{
+  const int s = state.find(k, partner);
+  return s >= 0 && (state.flags(k, s) & BrittleState::BROKEN);
+}
+
+/* ----------------------------------------------------------------------
+   lattices the criterion cannot serve, told at setup: bonds in no pair of
+   adjacent bonds at either end (a disk with one bond, a chain) never
+   break; more than 6 bonds, or two bonds pointing the same way, mean
+   overlapping or duplicate atoms
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::warn_about_lattice()
+{
+  const tagint *tag = atom->tag;
+  std::vector<tagint> lonely;    // (disk, partner): the bond is in no pair at this disk
+  long crowded = 0, overlapping = 0;
+  tagint crowded_id = 0, overlap_id = 0;
+  int most = 0;
+  for (int k = 0; k < atom->nlocal; k++) {
+    if (!(atom->mask[k] & groupbit)) continue;
+    const BondBrittle::DiskBond *bonds;
+    const int n = bond->sampled_bonds(k, bonds);
+    if (n > 6) {
+      crowded++;
+      crowded_id = tag[k];
+      most = std::max(most, n);
+    }
+    int order[MAX_BONDS];
+    const int nb = sort_by_angle(bonds, n, order);
+    bool paired[MAX_BONDS] = {false};
+    for (int q = 0; q < nb && nb > 1; q++) {
+      const BondBrittle::DiskBond &bi = bonds[order[q]], &bj = bonds[order[(q + 1) % nb]];
+      const double gap = gap_between(bi, bj);
+      if (gap < 0.5 * ADJACENT_TOLERANCE) {
+        overlapping++;
+        overlap_id = tag[k];
+      }
+      if (std::fabs(gap - PI / 3.0) > ADJACENT_TOLERANCE) continue;
+      if (bi.broken && bj.broken) continue;
+      if (intact_pairs_only && (bi.broken || bj.broken)) continue;
+      paired[q] = paired[(q + 1) % nb] = true;
+    }
+    for (int q = 0; q < nb; q++)
+      if (!paired[q] && !bonds[order[q]].broken) {
+        lonely.push_back(tag[k]);
+        lonely.push_back(tag[bonds[order[q]].partner]);
+      }
+  }
+  // a bond never breaks if it is in no pair at both of its ends
+  const int nmine = (int) lonely.size();
+  std::vector<int> sizes(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, sizes.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + sizes[p - 1];
+  std::vector<tagint> all(offsets.back() + sizes.back());
+  MPI_Allgatherv(lonely.data(), nmine, MPI_LMP_TAGINT, all.data(), sizes.data(), offsets.data(),
+                 MPI_LMP_TAGINT, world);
+  std::vector<std::pair<tagint, tagint>> ends;
+  for (size_t q = 0; q < all.size(); q += 2) ends.emplace_back(all[q], all[q + 1]);
+  std::sort(ends.begin(), ends.end());
+  bigint never = 0;
+  std::pair<tagint, tagint> example{0, 0};
+  for (const auto &e : ends)
+    if (e.first < e.second && std::binary_search(ends.begin(), ends.end(), std::make_pair(e.second, e.first))) {
+      if (!never) example = e;
+      never++;
+    }
+
+  double mine[3] = {(double) crowded, (double) overlapping, (double) most}, sum[3];
+  MPI_Allreduce(mine, sum, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&mine[2], &sum[2], 1, MPI_DOUBLE, MPI_MAX, world);
+  tagint ids[2] = {crowded_id, overlap_id}, top[2];
+  MPI_Allreduce(ids, top, 2, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (comm->me != 0) return;
+  if (never)
+    error->warning(FLERR,
+                   "Fix brittle/break: {} bonds (e.g. {}-{}) are in no pair of adjacent bonds (60 "
+                   "degrees apart) at either end, so the criterion never breaks them: a disk with "
+                   "a single bond, a chain, or a dangling disk",
+                   never, example.first, example.second);
+  if (sum[0] > 0)
+    error->warning(FLERR,
+                   "Fix brittle/break: {} disks (e.g. {}) have more than 6 bonds (up to {}): the "
+                   "criterion assumes the hexagonal lattice's 6 neighbours; are atoms overlapping "
+                   "or duplicated?",
+                   (bigint) sum[0], top[0], (int) sum[2]);
+  if (sum[1] > 0)
+    error->warning(FLERR,
+                   "Fix brittle/break: {} pairs of bonds of a disk (e.g. disk {}) point the same "
+                   "way (within {:.0f} degrees): overlapping or duplicate atoms",
+                   (bigint) sum[1], top[1], 0.5 * ADJACENT_TOLERANCE * 180.0 / PI);
 }
 
 void FixBrittleBreak::end_of_step()
@@ -231,39 +381,16 @@ void FixBrittleBreak::check(bool allow_break)
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
-    // counts from the state, which keeps the bonds dropped from the topology
-    int nbonds = 0, nbroken = 0;
-    for (int q = 0; q < state.nslots; q++) {
-      const tagint p = state.partner(k, q);
-      if (p == 0) continue;
-      const bool broken = state.flags(k, q) & BrittleState::BROKEN;
-      nbonds++;
-      nbroken += broken;
-      if (tag[k] < p) counts[broken ? 1 : 0] += 1.0;    // once each
-    }
-    if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
-
+    count_slots(k, counts);
     const BondBrittle::DiskBond *bonds;
     const int n = bond->sampled_bonds(k, bonds);
     if (!(mask[k] & groupbit) || n < 2) continue;
 
-    // the bonds in counter-clockwise order (insertion sort: at most a few)
     int order[MAX_BONDS];
-    const int nb = std::min(n, MAX_BONDS);
-    for (int q = 0; q < nb; q++) {
-      int r = q;
-      while (r > 0 && bonds[order[r - 1]].angle > bonds[q].angle) {
-        order[r] = order[r - 1];
-        r--;
-      }
-      order[r] = q;
-    }
-
+    const int nb = sort_by_angle(bonds, n, order);
     for (int q = 0; q < nb; q++) {
       const BondBrittle::DiskBond &bi = bonds[order[q]], &bj = bonds[order[(q + 1) % nb]];
-      double gap = bj.angle - bi.angle;
-      if (gap < 0.0) gap += 2.0 * PI;
-      if (std::fabs(gap - PI / 3.0) > ADJACENT_TOLERANCE) continue;    // not adjacent
+      if (std::fabs(gap_between(bi, bj) - PI / 3.0) > ADJACENT_TOLERANCE) continue;    // not adjacent
       if (bi.broken && bj.broken) continue;
       if (intact_pairs_only && (bi.broken || bj.broken)) continue;
 
@@ -283,7 +410,7 @@ void FixBrittleBreak::check(bool allow_break)
       const double ratio = p.K_tt * inv_kic;
       peratom[k][0] = std::max(peratom[k][0], ratio);
       counts[2] = std::max(counts[2], ratio);
-      if (allow_break && ratio >= 1.0) {
+      if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
         const tagint ta = tag[k], tb = tag[c.partner];
         const double released = rupture_release(c.N, c.T, c.dn, c.dt);
         mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,

@@ -75,6 +75,9 @@ class FixBrittleBreak : public Fix {
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
   void open_record();
+  void count_slots(int k, double *counts);
+  bool broken_now(int k, tagint partner) const;
+  void warn_about_lattice();
 };
 
 }    // namespace LAMMPS_NS

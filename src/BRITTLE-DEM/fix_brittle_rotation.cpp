@@ -6,23 +6,138 @@
 
 #include "atom.h"
 #include "bond_brittle.h"
+#include "brittle_contact_law.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixBrittleRotation::FixBrittleRotation(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), bond(nullptr)
+    Fix(lmp, narg, arg), bond(nullptr), width(0), seen_tag(nullptr), seen_partners(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
   if (!atom->omega_flag) error->all(FLERR, "Fix {} requires atom attribute omega", style);
   comm_forward = 1;
+  create_attribute = 1;
+  allocate_ids(atom->nmax);
+  atom->add_callback(Atom::GROW);
+}
+
+FixBrittleRotation::~FixBrittleRotation()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(seen_tag);
+  memory->destroy(seen_partners);
+}
+
+// the remembered IDs, unknown (0) until record_ids()
+void FixBrittleRotation::allocate_ids(int nmax)
+{
+  memory->destroy(seen_tag);
+  memory->destroy(seen_partners);
+  width = std::max(atom->bond_per_atom, 1);
+  memory->create(seen_tag, nmax, "brittle/rotation:seen_tag");
+  memory->create(seen_partners, nmax, width, "brittle/rotation:seen_partners");
+  for (int i = 0; i < nmax; i++) seen_tag[i] = 0;
+  maxexchange = 1 + width;
+}
+
+/* ----------------------------------------------------------------------
+   reset_atom_ids rewrites atom IDs and every bond_atom entry in place,
+   after an init (at which record_ids ran) and an exchange (which carried
+   the records along). An atom whose ID differs from its record therefore
+   shows a renumbering, and its m-th bond partner's new ID is bond_atom[m]
+   where the record holds the old one.
+------------------------------------------------------------------------- */
+
+bigint FixBrittleRotation::rekey_state()
+{
+  const tagint *tag = atom->tag;
+  bigint changed = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++) changed += seen_tag[i] != 0 && seen_tag[i] != tag[i];
+  MPI_Allreduce(&changed, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all == 0 || !state.bind(lmp)) return all;
+  std::vector<tagint> renamed(state.nslots);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (seen_tag[i] == 0) continue;
+    const int n = std::min(atom->num_bond[i], width);
+    // every slot's new partner first, then all at once: a new ID may be
+    // another slot's old one
+    for (int s = 0; s < state.nslots; s++) {
+      renamed[s] = 0;
+      const tagint old = state.partner(i, s);
+      for (int m = 0; m < n && old != 0 && !renamed[s]; m++)
+        if (seen_partners[i][m] == old) renamed[s] = atom->bond_atom[i][m];
+    }
+    // a0 is the direction from the bond's smaller ID: turn it by pi where
+    // the new IDs order the two ends the other way
+    const tagint was = seen_tag[i], now = atom->tag[i];
+    for (int s = 0; s < state.nslots; s++) {
+      if (!renamed[s]) continue;
+      if ((was < state.partner(i, s)) != (now < renamed[s]))
+        state.set_a0(i, s, state.a0(i, s) + BrittleDEM::PI);
+      state.set_partner(i, s, renamed[s]);
+    }
+  }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Bond brittle: atom IDs were reset ({} atoms renumbered): the lattice "
+                        "state follows them\n", all);
+  return all;
+}
+
+void FixBrittleRotation::record_ids()
+{
+  if (atom->bond_per_atom > width) allocate_ids(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) {
+    seen_tag[i] = atom->tag[i];
+    for (int m = 0; m < width; m++)
+      seen_partners[i][m] = m < atom->num_bond[i] ? atom->bond_atom[i][m] : 0;
+  }
+}
+
+void FixBrittleRotation::grow_arrays(int nmax)
+{
+  memory->grow(seen_tag, nmax, "brittle/rotation:seen_tag");
+  memory->grow(seen_partners, nmax, width, "brittle/rotation:seen_partners");
+}
+
+void FixBrittleRotation::copy_arrays(int i, int j, int)
+{
+  seen_tag[j] = seen_tag[i];
+  for (int m = 0; m < width; m++) seen_partners[j][m] = seen_partners[i][m];
+}
+
+void FixBrittleRotation::set_arrays(int i)
+{
+  seen_tag[i] = 0;
+}
+
+int FixBrittleRotation::pack_exchange(int i, double *buf)
+{
+  buf[0] = ubuf(seen_tag[i]).d;
+  for (int m = 0; m < width; m++) buf[1 + m] = ubuf(seen_partners[i][m]).d;
+  return 1 + width;
+}
+
+int FixBrittleRotation::unpack_exchange(int nlocal, double *buf)
+{
+  seen_tag[nlocal] = (tagint) ubuf(buf[0]).i;
+  for (int m = 0; m < width; m++) seen_partners[nlocal][m] = (tagint) ubuf(buf[1 + m]).i;
+  return 1 + width;
+}
+
+double FixBrittleRotation::memory_usage()
+{
+  return (double) atom->nmax * (1 + width) * sizeof(tagint);
 }
 
 int FixBrittleRotation::setmask()

@@ -7,6 +7,9 @@
    moves its radius or turns 1 rad in one step, stops the run naming the
    atoms. Before each re-neighboring it lets bond brittle drop
    widely opened cracks from the topology.
+   It also remembers, per atom, its ID and its bond partners' IDs at the
+   last init: reset_atom_ids renumbers both, keeping each atom's bond
+   order, so the state (keyed by partner IDs) can then be re-keyed.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -28,6 +31,7 @@ class FixBrittleRotation : public Fix {
   static constexpr const char *FIX_ID = "BRITTLE_ROTATION";
 
   FixBrittleRotation(class LAMMPS *, int, char **);
+  ~FixBrittleRotation() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
@@ -42,11 +46,28 @@ class FixBrittleRotation : public Fix {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
 
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
+
+  // after reset_atom_ids: move the state's partner IDs to the new ones;
+  // returns the number of atoms whose ID changed (on all ranks)
+  bigint rekey_state();
+  // remember every owned atom's ID and bond partners (call after rekey_state)
+  void record_ids();
+
  private:
   BrittleState state;
   class BondBrittle *bond;    // the bond style, set at init
+  int width;                  // partners remembered per atom
+  tagint *seen_tag;           // the atom's ID at the last record_ids(); 0: unknown
+  tagint **seen_partners;     // its bond partners then, in bond order
   void send_theta_to_ghosts();
   void stop_if_not_finite(int nbad, const tagint *bad);
+  void allocate_ids(int nmax);
 };
 
 }    // namespace LAMMPS_NS
