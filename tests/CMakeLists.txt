@@ -136,6 +136,33 @@ bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "E
 bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "ERROR: Fix brittle/break: rule must be all or worst, got some")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 
+# lattices the criterion cannot serve are named at setup (issue 13, item 11)
+function(degenerate_case scene regex)
+  add_test(NAME degenerate_lattice_${scene}
+    COMMAND ${LMP} -log none -in ${DECKS}/in.degenerate -var scene ${scene})
+  set_tests_properties(degenerate_lattice_${scene} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+degenerate_case(chain "WARNING: Fix brittle/break: 20 bonds \\(e.g. 1-2\\) are in no pair of adjacent bonds \\(60 degrees apart\\) at either end, so the criterion never breaks them")
+degenerate_case(duplicates "WARNING: Fix brittle/break: 96 disks \\(e.g. [0-9]+\\) have more than 6 bonds \\(up to 12\\).*WARNING: Fix brittle/break: [0-9]+ pairs of bonds of a disk \\(e.g. disk [0-9]+\\) point the same way")
+degenerate_case(hex "degenerate: run completed")
+set_tests_properties(degenerate_lattice_hex PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Fix brittle/break")
+# bond_style hybrid: the brittle bonds keep their time-step policy (issue 13, item 9)
+add_test(NAME hybrid_bonds_keep_the_guard COMMAND ${LMP} -log none -in ${DECKS}/in.hybrid -var dt 0.05)
+set_tests_properties(hybrid_bonds_keep_the_guard PROPERTIES PASS_REGULAR_EXPRESSION
+  "WARNING: Bond brittle: the critical time step covers bond style brittle only; 168 bonds of other styles.*ERROR: Bond brittle: timestep 0.05 is 8.4[0-9]* times the critical time step")
+add_test(NAME hybrid_runs_with_the_fracture_fix COMMAND ${LMP} -log none -in ${DECKS}/in.hybrid)
+set_tests_properties(hybrid_runs_with_the_fracture_fix PROPERTIES PASS_REGULAR_EXPRESSION "hybrid: run completed"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+# checkpoints on 2 ranks continue on 1 and 2, and the rupture file joins (issue 13, items 1-2)
+if(python_found)
+  add_test(NAME checkpoint_np2
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint.py ${LMP} ${MPIEXEC_EXECUTABLE})
+endif()
+# brittle/result writes valid JSON (issue 13, item 6)
+if(python_found)
+  add_test(NAME result_json COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_result_json.py ${LMP})
+endif()
+
 brittle_gtest(test_example_panels)
 target_compile_definitions(test_example_panels PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME example_tension_panels COMMAND test_example_panels)

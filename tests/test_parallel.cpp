@@ -172,6 +172,62 @@ TEST(Parallel, CracksGrowTheSameOnTwoRanksAsOnOne)
   EXPECT_LT(mismatch, 1e-9) << "different broken sets or peak loads";
 }
 
+// a pre-crack across a periodic boundary (issue 13, item 4): the two owned
+// copies of every cut bond agree, on 1 and 2 ranks, and with no external
+// force the momentum stays zero
+namespace {
+struct PeriodicCrack {
+  std::vector<std::pair<long, long>> broken;
+  size_t unpaired;
+  double momentum;
+};
+
+PeriodicCrack periodic_crack(MPI_Comm comm)
+{
+  LammpsSession s(comm);
+  LatticeSpec spec;
+  spec.nx = 8;
+  spec.ny = 6;
+  spec.boundary = "p s p";
+  spec.bond_extra = "damp 0.05";
+  s.cmd(lattice_deck(spec));
+  s.cmd("run 0\nbrittle/crack -3 5.1 3 5.1\n"
+        "velocity all create 0.01 4 mom yes rot no loop geom\n"
+        "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.001\n"
+        "fix break all brittle/break 1 kic 100\nrun 1000");
+  PeriodicCrack out;
+  out.broken = broken_copies(s);
+  out.unpaired = 0;
+  for (const auto &p : out.broken)
+    out.unpaired +=
+        !std::binary_search(out.broken.begin(), out.broken.end(), std::make_pair(p.second, p.first));
+  const std::vector<double> v = s.gather("v", 3);
+  double px = 0.0, py = 0.0;
+  for (size_t k = 0; k < v.size(); k += 3) px += v[k], py += v[k + 1];    // m = 1
+  out.momentum = std::hypot(px, py);
+  return out;
+}
+}    // namespace
+
+TEST(Parallel, PrecrackAcrossAPeriodicBoundaryCutsBothCopies)
+{
+  const PeriodicCrack many = periodic_crack(MPI_COMM_WORLD);
+  const double mismatch = on_rank0([&] {
+    const PeriodicCrack one = periodic_crack(MPI_COMM_SELF);
+    std::printf("periodic pre-crack: %zu broken copies on %d ranks (%zu unpaired, momentum "
+                "%.2e after 1000 steps), %zu on 1 rank (%zu unpaired, momentum %.2e)\n",
+                many.broken.size(), nranks(), many.unpaired, many.momentum, one.broken.size(),
+                one.unpaired, one.momentum);
+    // (atom IDs depend on the decomposition: compare counts)
+    return (one.broken.size() != many.broken.size()) + 2.0 * (one.unpaired != 0) +
+        4.0 * !(one.momentum < 1e-12);
+  });
+  EXPECT_EQ(many.broken.size(), 2u * 12u);    // the segment spans 6 of the 8 periodic columns
+  EXPECT_EQ(many.unpaired, 0u);
+  EXPECT_LT(many.momentum, 1e-12);
+  EXPECT_EQ(mismatch, 0.0) << "1 rank: other bonds, unpaired copies or momentum";
+}
+
 // the double-edge-notch panel on a 1 x 2 processor grid: the sub-domain
 // boundary lies on the crack line, so the crack runs along it, with the
 // disks of the row below the line on the boundary itself

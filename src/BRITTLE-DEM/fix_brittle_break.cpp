@@ -66,7 +66,7 @@ double gap_between(const BondBrittle::DiskBond &a, const BondBrittle::DiskBond &
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), rule(ALL), contact(1), intact_pairs_only(1),
-    file_mode(FILE_AUTO), restarted(false), record(nullptr), bond(nullptr),
+    file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
     peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
 {
   if (narg < 6)
@@ -228,7 +228,8 @@ void FixBrittleBreak::open_record()
 void FixBrittleBreak::setup(int)
 {
   check(false);
-  warn_about_lattice();
+  if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
+  lattice_checked = true;
 }
 
 /* ----------------------------------------------------------------------

@@ -61,6 +61,7 @@ class FixBrittleBreak : public Fix {
   int intact_pairs_only;    // pairs with a broken bond are skipped (MODEL convention)
   FileMode file_mode;
   bool restarted;         // the fix's state came from a restart file
+  bool lattice_checked;   // warn_about_lattice() has run
   std::string record_path;
   FILE *record;
   class BondBrittle *bond;
