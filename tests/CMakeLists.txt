@@ -158,6 +158,19 @@ if(python_found)
   add_test(NAME checkpoint_np2
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint.py ${LMP} ${MPIEXEC_EXECUTABLE})
 endif()
+# a fracture run above the critical step stops at setup (issue 13, item 5)
+add_test(NAME panel_above_critical_step_refused
+  COMMAND ${LMP} -log none -in ${CMAKE_SOURCE_DIR}/examples/tension-panel/in.panel -var Ld 11 -var dtfactor 1.02)
+set_tests_properties(panel_above_critical_step_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Bond brittle: timestep [0-9.e-]+ is 1.02 times the critical time step [0-9.e-]+ \\(rotation mode of disk [0-9]+\\)")
+# fix brittle/peak: bad input (its behaviour is in test_bookkeeping)
+bad_input(peak_needs_variable "-var;cmd;fix p all brittle/peak 10 c_E" "ERROR: Fix brittle/peak: the value must be an equal-style variable v_name, got c_E")
+bad_input(peak_unknown_variable "-var;cmd;fix p all brittle/peak 10 v_nothing" "ERROR: Fix brittle/peak: variable nothing does not exist")
+# the example decks keep out max() of a fix vector inside fix halt, which
+# LAMMPS 29Sep2021 evaluates badly on several ranks (issue 13, item 14)
+add_test(NAME examples_avoid_max_of_fix_vector
+  COMMAND bash -c "! grep -n 'max(f_' '${CMAKE_SOURCE_DIR}'/examples/*/in.* && echo clean")
+set_tests_properties(examples_avoid_max_of_fix_vector PROPERTIES PASS_REGULAR_EXPRESSION "clean")
 # brittle/result writes valid JSON (issue 13, item 6)
 if(python_found)
   add_test(NAME result_json COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_result_json.py ${LMP})

@@ -159,3 +159,25 @@ TEST(Bookkeeping, ResetAtomIdsKeepsTheLatticeState)
   EXPECT_NEAR(compact.ebond, gaps.ebond, 1e-9 * gaps.ebond);
   EXPECT_NEAR(compact.ke, gaps.ke, 1e-9 * gaps.ke);
 }
+
+// fix brittle/peak: the running peak of a variable, its step, the ratio
+// of the last value to it, and the peak kept across a restart file
+TEST(Bookkeeping, FixPeakFollowsTheRunningPeakAcrossARestart)
+{
+  LammpsSession s;
+  s.cmd(lattice_deck(LatticeSpec()));
+  s.cmd("fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.0005\n"
+        "variable f equal sin(2*PI*step/400)\nfix p all brittle/peak 10 v_f\nrun 300");
+  std::printf("after 300 steps: last %.12g peak %.12g ratio %.12g at step %g\n",
+              value(s, "f_p[1]"), value(s, "f_p[2]"), value(s, "f_p[3]"), value(s, "f_p[4]"));
+  EXPECT_NEAR(value(s, "f_p[1]"), -1.0, 1e-12);
+  EXPECT_NEAR(value(s, "f_p[2]"), 1.0, 1e-12);
+  EXPECT_NEAR(value(s, "f_p[3]"), -1.0, 1e-12);
+  EXPECT_EQ(value(s, "f_p[4]"), 100.0);
+  s.cmd("write_restart peak_test.restart\nclear\ndimension 2\nread_restart peak_test.restart\n"
+        "fix nve all nve/sphere disc\nvariable f equal 0.5\nfix p all brittle/peak 10 v_f\nrun 10");
+  std::remove("peak_test.restart");
+  EXPECT_NEAR(value(s, "f_p[2]"), 1.0, 1e-12);
+  EXPECT_EQ(value(s, "f_p[4]"), 100.0);
+  EXPECT_NEAR(value(s, "f_p[3]"), 0.5, 1e-12);
+}

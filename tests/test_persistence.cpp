@@ -116,6 +116,28 @@ TEST(Persistence, FaceContactsSurviveRestart)
   compare(straight, restarted_run(false, true), "face crack, N vs N/2 + restart + N/2", 1e-10);
 }
 
+// the documented route to a data file of atoms and bonds only (issue 13,
+// item 13): read_data cannot skip a BRITTLE_STATE section, write_data nofix
+// leaves it out; the bonds are then intact and take a new reference state
+TEST(Persistence, DataFileWithoutTheStateKeepsAtomsAndBonds)
+{
+  const std::string file = "persistence_nofix.data";
+  LammpsSession s;
+  start_scene(s, false);
+  s.cmd("brittle/crack 0.2 2.1 5.3 2.1\nrun 10\nwrite_data " + file + " nofix\nclear");
+  s.cmd("units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\n"
+        "newton on off\ncomm_modify vel yes\npair_style zero 1.5\nbond_style brittle\n"
+        "read_data " + file + "\nspecial_bonds lj 0 1 1 coul 0 1 1\n"
+        "fix break all brittle/break 1 kic 100\nrun 0");
+  std::remove(file.c_str());
+  s.cmd("variable nb equal f_break[1]\nvariable nbroken equal f_break[2]");
+  std::printf("data file written with nofix: %g intact bonds, %g broken\n", s.equal_variable("nb"),
+              s.equal_variable("nbroken"));
+  EXPECT_EQ(s.equal_variable("nb"), 3.0 * 6 * 4 * 2);    // 48 disks, 3 bonds each, periodic
+  EXPECT_EQ(s.equal_variable("nbroken"), 0.0);
+  EXPECT_LT(std::fabs(s.thermo("ebond")), 1e-20) << "a new reference state: no strain";
+}
+
 TEST(Persistence, StylesSurviveClear)
 {
   LammpsSession s;

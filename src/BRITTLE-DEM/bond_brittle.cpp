@@ -780,11 +780,11 @@ void BondBrittle::check_state_rows()
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   if (any[0])
     error->all(FLERR,
-               "Bond brittle: the two atoms of bond {}-{} hold different states: a data file "
-               "row of the {} section was longer than the 255 characters that read_data reads, "
-               "and was cut short. Continue from a restart file instead (write_restart keeps "
-               "the whole state); read_data without the fix keyword reads such a data file's "
-               "atoms and bonds only",
+               "Bond brittle: the two atoms of bond {}-{} hold different states. The known "
+               "cause is a data file whose {} row was longer than the 255 characters that "
+               "read_data reads, and was cut short: continue from a restart file instead "
+               "(write_restart keeps the whole state), or write the data file with "
+               "'write_data FILE nofix' to keep its atoms and bonds only",
                any[0], any[1], BrittleState::FIX_ID);
 }
 
