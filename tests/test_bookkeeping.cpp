@@ -133,7 +133,7 @@ TEST(Bookkeeping, RemovedBrokenBondsStayCountedBroken)
   s.cmd("run 0\nbrittle/crack 0.2 2.1 5.3 2.1\nfix break all brittle/break 1 kic 100\nrun 0");
   const double broken = value(s, "f_break[2]"), intact = value(s, "f_break[1]");
   // remove every bond among the disks near the crack, broken or not
-  s.cmd("region band block INF INF 1.4 2.8 INF INF\ngroup band region band\n"
+  s.cmd("region band block INF INF 1.4 2.8 INF INF units box\ngroup band region band\n"
         "delete_bonds band multi remove\nrun 0");
   const auto counts = topology_counts(s);
   std::printf("brittle/crack cut %g bonds; after delete_bonds remove: %g broken, %g intact "

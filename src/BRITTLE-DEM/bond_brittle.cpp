@@ -276,7 +276,8 @@ int BondBrittle::state_slot(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   free the slots of bonds an atom no longer has (delete_bonds)
+   free the slots of intact bonds an atom no longer has (delete_bonds);
+   broken ones stay, flagged dropped, so the rupture is still counted
 ------------------------------------------------------------------------- */
 
 void BondBrittle::collect_stale_slots()
@@ -289,7 +290,12 @@ void BondBrittle::collect_stale_slots()
       if (state.flags(i, s) & BrittleState::DROPPED) continue;    // removed on purpose
       bool found = false;
       for (int m = 0; m < atom->num_bond[i] && !found; m++) found = atom->bond_atom[i][m] == p;
-      if (!found) state.clear_slot(i, s);
+      if (found) continue;
+      // a broken bond removed by delete_bonds stays a rupture, as a dropped one
+      if (state.flags(i, s) & BrittleState::BROKEN)
+        state.set_flags(i, s, state.flags(i, s) | BrittleState::DROPPED);
+      else
+        state.clear_slot(i, s);
     }
 }
 
