@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "bond_brittle.h"
+#include "brittle_disk_pairs.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
 #include "comm.h"
@@ -26,36 +27,9 @@ using namespace BrittleDEM;
 
 namespace {
 constexpr int PACK = 9;    // doubles per rupture in the all-gather
-// pairs of bonds whose directions are this close to 60 degrees are adjacent
-constexpr double ADJACENT_TOLERANCE = 0.3;
-constexpr int MAX_BONDS = 16;    // bonds per disk the criterion looks at
-
 BondSample sample(const BondBrittle::DiskBond &b)
 {
   return {b.ex, b.ey, b.N, b.T, b.dn, b.dt};
-}
-
-// the first n (at most MAX_BONDS) bonds in counter-clockwise order
-// (insertion sort: at most a few); returns their count
-int sort_by_angle(const BondBrittle::DiskBond *bonds, int n, int *order)
-{
-  const int nb = std::min(n, MAX_BONDS);
-  for (int q = 0; q < nb; q++) {
-    int r = q;
-    while (r > 0 && bonds[order[r - 1]].angle > bonds[q].angle) {
-      order[r] = order[r - 1];
-      r--;
-    }
-    order[r] = q;
-  }
-  return nb;
-}
-
-// the angle from bond a to the next bond b counter-clockwise, in [0, 2 pi)
-double gap_between(const BondBrittle::DiskBond &a, const BondBrittle::DiskBond &b)
-{
-  const double gap = b.angle - a.angle;
-  return gap < 0.0 ? gap + 2.0 * PI : gap;
 }
 }    // namespace
 
@@ -291,25 +265,20 @@ void FixBrittleBreak::warn_about_lattice()
       crowded_id = tag[k];
       most = std::max(most, n);
     }
-    int order[MAX_BONDS];
+    int order[MAX_DISK_BONDS];
     const int nb = sort_by_angle(bonds, n, order);
-    bool paired[MAX_BONDS] = {false};
-    for (int q = 0; q < nb && nb > 1; q++) {
-      const BondBrittle::DiskBond &bi = bonds[order[q]], &bj = bonds[order[(q + 1) % nb]];
-      const double gap = gap_between(bi, bj);
-      if (gap < 0.5 * ADJACENT_TOLERANCE) {
+    for (int q = 0; q < nb && nb > 1; q++)
+      if (gap_between(bonds[order[q]], bonds[order[(q + 1) % nb]]) < 0.5 * ADJACENT_TOLERANCE) {
         overlapping++;
         overlap_id = tag[k];
       }
-      if (std::fabs(gap - PI / 3.0) > ADJACENT_TOLERANCE) continue;
-      if (bi.broken && bj.broken) continue;
-      if (intact_pairs_only && (bi.broken || bj.broken)) continue;
-      paired[q] = paired[(q + 1) % nb] = true;
-    }
-    for (int q = 0; q < nb; q++)
-      if (!paired[q] && !bonds[order[q]].broken) {
+    bool paired[MAX_DISK_BONDS] = {false};
+    for_each_pair(bonds, n, intact_pairs_only, [&](int q) { return tag[bonds[q].partner]; },
+                  [&](int i, int j, int, int) { paired[i] = paired[j] = true; });
+    for (int q = 0; q < std::min(n, MAX_DISK_BONDS); q++)
+      if (!paired[q] && !bonds[q].broken) {
         lonely.push_back(tag[k]);
-        lonely.push_back(tag[bonds[order[q]].partner]);
+        lonely.push_back(tag[bonds[q].partner]);
       }
   }
   // a bond never breaks if it is in no pair at both of its ends
@@ -387,18 +356,9 @@ void FixBrittleBreak::check(bool allow_break)
     const int n = bond->sampled_bonds(k, bonds);
     if (!(mask[k] & groupbit) || n < 2) continue;
 
-    int order[MAX_BONDS];
-    const int nb = sort_by_angle(bonds, n, order);
-    for (int q = 0; q < nb; q++) {
-      const BondBrittle::DiskBond &bi = bonds[order[q]], &bj = bonds[order[(q + 1) % nb]];
-      if (std::fabs(gap_between(bi, bj) - PI / 3.0) > ADJACENT_TOLERANCE) continue;    // not adjacent
-      if (bi.broken && bj.broken) continue;
-      if (intact_pairs_only && (bi.broken || bj.broken)) continue;
-
-      // the more tensioned intact bond of the pair; ties go to the smaller partner ID
-      const bool i_first = bj.broken ||
-          (!bi.broken && (bi.N > bj.N || (bi.N == bj.N && tag[bi.partner] < tag[bj.partner])));
-      const BondBrittle::DiskBond &c = i_first ? bi : bj, &o = i_first ? bj : bi;
+    auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
+    for_each_pair(bonds, n, intact_pairs_only, tag_of, [&](int i, int j, int ci, int oi) {
+      const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
       if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
         constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
                                    bond->poisson_ratio(c.type));
@@ -407,7 +367,7 @@ void FixBrittleBreak::check(bool allow_break)
         cached_h = c.h;
         cached_disk = k;
       }
-      const PairStress p = pair_stress(sample(bi), sample(bj), constants);
+      const PairStress p = pair_stress(sample(bonds[i]), sample(bonds[j]), constants);
       const double ratio = p.K_tt * inv_kic;
       peratom[k][0] = std::max(peratom[k][0], ratio);
       counts[2] = std::max(counts[2], ratio);
@@ -418,7 +378,7 @@ void FixBrittleBreak::check(bool allow_break)
                         0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
                         tag[k], tag[o.partner], released});
       }
-    }
+    });
   }
 
   double all[3];
