@@ -12,6 +12,12 @@ endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(LAMMPS REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# the quasi-static solver factorises with CHOLMOD (SuiteSparse) when it is
+# there, else with Eigen's own SimplicialLDLT (several times slower)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+option(BRITTLE_DEM_USE_CHOLMOD "factorise the quasi-static stiffness with CHOLMOD" ON)
 
 # --- headers missing from liblammps-dev, from the matching source package
 set(LAMMPS_HEADERS_DIR ${CMAKE_BINARY_DIR}/lammps-headers)
@@ -54,7 +60,15 @@ add_library(brittledem SHARED
 target_include_directories(brittledem PUBLIC ${PKG_DIR} ${CMAKE_SOURCE_DIR}/src/host ${GEN_DIR})
 # Debian's headers first, the completed ones after them
 target_include_directories(brittledem SYSTEM PUBLIC /usr/include/lammps ${LAMMPS_HEADERS_DIR}/src)
-target_link_libraries(brittledem PUBLIC LAMMPS::lammps MPI::MPI_CXX ${CMAKE_DL_LIBS})
+target_link_libraries(brittledem PUBLIC LAMMPS::lammps MPI::MPI_CXX Eigen3::Eigen ${CMAKE_DL_LIBS})
+if(BRITTLE_DEM_USE_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(brittledem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_compile_definitions(brittledem PRIVATE BRITTLE_DEM_CHOLMOD)
+  target_link_libraries(brittledem PRIVATE ${CHOLMOD_LIBRARY})
+  message(STATUS "BRITTLE-DEM: quasi-static solver with CHOLMOD (${CHOLMOD_LIBRARY})")
+else()
+  message(STATUS "BRITTLE-DEM: quasi-static solver with Eigen's SimplicialLDLT (no CHOLMOD)")
+endif()
 target_compile_options(brittledem PRIVATE ${WARNINGS})
 
 # --- the launcher: stock lmp plus the package

@@ -33,5 +33,5 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends \
   lammps liblammps-dev python3-lammps libopenmpi-dev openmpi-bin \
-  libeigen3-dev cmake g++ make pkg-config dpkg-dev \
+  libeigen3-dev libsuitesparse-dev libopenblas0-pthread cmake g++ make pkg-config dpkg-dev \
   libgtest-dev googletest python3 python3-numpy python3-matplotlib python3-scipy

@@ -124,6 +124,12 @@ else()
   message(WARNING "No python3 with the lammps and numpy modules: python_register test skipped")
 endif()
 
+# the quasi-static solver's linear statics (pure: no LAMMPS instance)
+add_executable(test_static_system test_static_system.cpp)
+target_link_libraries(test_static_system PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_static_system PRIVATE -Wall -Wextra)
+add_test(NAME static_system COMMAND test_static_system)
+
 add_executable(test_pair_criterion test_pair_criterion.cpp)
 target_link_libraries(test_pair_criterion PRIVATE brittledem GTest::gtest GTest::gtest_main)
 target_compile_options(test_pair_criterion PRIVATE -Wall -Wextra)

@@ -117,3 +117,34 @@ TEST(ContactLaw, RuptureReleaseIsTheEnergyTheBrokenBondNoLongerHolds)
       EXPECT_NEAR(rupture_release(kn * dn, kt * dt, dn, dt), before - after, 1e-16);
     }
 }
+
+// the linearised rows of the quasi-static solver are the derivatives of dn
+// and dt at an unstrained bond (central differences of contact_kinematics)
+TEST(ContactLaw, LinearRowsAreTheDerivativesOfTheKinematics)
+{
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> angle(-PI, PI), len(0.5, 2.0), rot(-3.0, 3.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; trial++) {
+    const double a = angle(gen), l0 = len(gen), th_i = rot(gen), th_j = rot(gen);
+    const double ex = std::cos(a), ey = std::sin(a);
+    // reference angle offset of a bond created at these rotations
+    const double a0 = a - 0.5 * (th_i + th_j);
+    const LinearRows rows = linear_rows(ex, ey, l0);
+    const double h = 1e-6;
+    for (int q = 0; q < 6; q++) {
+      double dp[6] = {0, 0, 0, 0, 0, 0}, dm[6] = {0, 0, 0, 0, 0, 0};
+      dp[q] = h;
+      dm[q] = -h;
+      auto kin = [&](const double *d) {
+        return contact_kinematics(l0 * ex + d[3] - d[0], l0 * ey + d[4] - d[1], l0, a0,
+                                  th_i + d[2], th_j + d[5]);
+      };
+      const ContactKinematics kp = kin(dp), km = kin(dm);
+      worst = std::max(worst, std::fabs((kp.dn - km.dn) / (2 * h) - rows.n[q]));
+      worst = std::max(worst, std::fabs((kp.dt - km.dt) / (2 * h) - rows.t[q]));
+    }
+  }
+  std::printf("linear rows against central differences: largest error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-8);
+}

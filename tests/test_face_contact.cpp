@@ -121,3 +121,32 @@ TEST(FaceContact, AngleOfTheFaceIsPackedIntoTheFlagsExactly)
     EXPECT_LE(std::fabs(face_angle(std::cos(ang), std::sin(ang), 0.2, 0.1)), 0.5 * PI);
   EXPECT_NEAR(face_angle(std::cos(2.5), std::sin(2.5), 0.0, 0.0), 2.5 - PI, 1e-15);
 }
+
+// the face gap's linear row is its derivative at the present configuration
+TEST(FaceContact, LinearRowIsTheDerivativeOfTheGap)
+{
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> angle(-PI, PI), psi_of(-1.4, 1.4), len(0.5, 2.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; trial++) {
+    const double a = angle(gen), psi = psi_of(gen), l0 = len(gen), th_i = 0.3, th_j = -1.1;
+    const double a0 = a - 0.5 * (th_i + th_j);
+    const double rx = l0 * std::cos(a) * 0.98, ry = l0 * std::sin(a) * 0.98;
+    const FaceKinematics f0 = face_kinematics(rx, ry, l0, a0, psi, th_i, th_j);
+    double row[6];
+    face_linear_row(f0, row);
+    const double h = 1e-6;
+    for (int q = 0; q < 6; q++) {
+      double dp[6] = {0, 0, 0, 0, 0, 0}, dm[6] = {0, 0, 0, 0, 0, 0};
+      dp[q] = h;
+      dm[q] = -h;
+      auto gap = [&](const double *d) {
+        return face_kinematics(rx + d[3] - d[0], ry + d[4] - d[1], l0, a0, psi, th_i + d[2],
+                               th_j + d[5]).g;
+      };
+      worst = std::max(worst, std::fabs((gap(dp) - gap(dm)) / (2 * h) - row[q]));
+    }
+  }
+  std::printf("face gap row against central differences: largest error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-8);
+}

@@ -114,6 +114,21 @@ class BondBrittle : public Bond {
   void request_energy_accounting() { accounting = 1; }
   double dissipated_energy() const { return dissipated; }
 
+  // thickness of a bond of this type and reference length: h, or l0 if unset
+  double bond_thickness(int type, double l0) const
+  {
+    return thickness[type] > 0.0 ? thickness[type] : l0;
+  }
+  // eq. 1, which is linear in h
+  BrittleDEM::ContactStiffness bond_stiffness(int type, double l0) const
+  {
+    const double h = bond_thickness(type, l0);
+    return {unit_stiffness[type].kn * h, unit_stiffness[type].kt * h};
+  }
+  // the bond as the criterion sees it from disk k (k_first: k is the bond's
+  // first atom); partner: the partner's index, kept as given
+  DiskBond seen_from(int partner, int type, const BondResponse &r, bool k_first) const;
+
   double youngs_modulus(int type) const { return youngs[type]; }
   double poisson_ratio(int type) const { return poisson[type]; }
 
@@ -136,7 +151,6 @@ class BondBrittle : public Bond {
   int sample_stride;
   std::vector<DiskBond> samples;
   std::vector<int> sample_count;
-  DiskBond seen_from(int partner, int type, const BondResponse &r, bool k_first) const;
   void keep_sample(int k, int partner, int type, const BondResponse &r, bool k_first);
 
   void allocate();
@@ -154,17 +168,6 @@ class BondBrittle : public Bond {
   double apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal);
   bool present_direction(int k, int m, double &ex, double &ey, double &l) const;
   void derive_type_constants(int t);
-  // thickness of a bond of this type and reference length: h, or l0 if unset
-  double bond_thickness(int type, double l0) const
-  {
-    return thickness[type] > 0.0 ? thickness[type] : l0;
-  }
-  // eq. 1, which is linear in h
-  BrittleDEM::ContactStiffness bond_stiffness(int type, double l0) const
-  {
-    const double h = bond_thickness(type, l0);
-    return {unit_stiffness[type].kn * h, unit_stiffness[type].kt * h};
-  }
 };
 
 }    // namespace LAMMPS_NS

@@ -108,6 +108,20 @@ inline ContactLoads contact_loads(const ContactKinematics &k, double l0, double 
   return {N * k.ex - s * k.ey, N * k.ey + s * k.ex, 0.5 * T * l0};
 }
 
+// The contact law linearised about an unstrained bond along (ex, ey) of
+// length l0: dn = n . q and dt = t . q for q = (x_i, y_i, theta_i, x_j,
+// y_j, theta_j), the small displacements of the two disks. (The quasi-
+// static solver's stiffness is kn n n^T + kt t t^T.)
+struct LinearRows {
+  double n[6], t[6];
+};
+
+inline LinearRows linear_rows(double ex, double ey, double l0)
+{
+  const double tx = -ey, ty = ex, half = 0.5 * l0;
+  return {{-ex, -ey, 0.0, ex, ey, 0.0}, {-tx, -ty, -half, tx, ty, -half}};
+}
+
 inline double contact_energy(const ContactKinematics &k, double kn, double kt)
 {
   return 0.5 * (kn * k.dn * k.dn + kt * k.dt * k.dt);

@@ -53,6 +53,16 @@ inline double face_gap_rate(const FaceKinematics &f, double dvx, double dvy, dou
   return f.nx * dvx + f.ny * dvy + 0.5 * f.lever * (w_i + w_j);
 }
 
+// The face gap linearised about the present configuration (normal n,
+// lever t_n . r): dg = row . q for q = (x_i, y_i, theta_i, x_j, y_j,
+// theta_j), since n turns with the disks' mean rotation.
+inline void face_linear_row(const FaceKinematics &f, double row[6])
+{
+  const double half = 0.5 * f.lever;
+  const double r[6] = {-f.nx, -f.ny, half, f.nx, f.ny, half};
+  for (int q = 0; q < 6; q++) row[q] = r[q];
+}
+
 // Loads of the normal force G = dU/dg (< 0 pushes the faces apart): the
 // force on i is G n, on j -G n; the torque on each disk is -G lever / 2
 // (they balance the moment of the pair of forces).

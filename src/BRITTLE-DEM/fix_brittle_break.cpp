@@ -400,6 +400,31 @@ void FixBrittleBreak::check(bool allow_break)
   stats[4] = released_total;
 }
 
+void FixBrittleBreak::break_bonds(const std::vector<Rupture> &breaks)
+{
+  if (!bond) init();
+  state.bind(lmp);
+  apply(breaks);
+  if (!breaks.empty()) {
+    released_before = released_total;
+    break_step = update->ntimestep;
+  }
+  for (const Rupture &r : breaks) released_total += r.released;
+  stats[2] = (double) breaks.size();
+  stats[4] = released_total;
+  recount();
+}
+
+void FixBrittleBreak::recount()
+{
+  state.bind(lmp);
+  double counts[2] = {0.0, 0.0}, all[2];
+  for (int k = 0; k < atom->nlocal; k++) count_slots(k, counts);
+  MPI_Allreduce(counts, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  stats[0] = all[0];
+  stats[1] = all[1];
+}
+
 /* ----------------------------------------------------------------------
    every rank gets the same list of bonds to break, in the same order,
    whatever the decomposition: gathered, sorted by atom IDs, one entry

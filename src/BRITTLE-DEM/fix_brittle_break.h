@@ -52,6 +52,19 @@ class FixBrittleBreak : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // the criterion's settings, for the quasi-static solver
+  double toughness(int type) const { return kic[type]; }
+  bool breaks_worst_only() const { return rule == WORST; }
+  bool intact_pairs() const { return intact_pairs_only; }
+  bool keeps_contact() const { return contact; }
+  // break these bonds now (the same list on every rank): flags, records,
+  // counters and released energy, as a check that found them would
+  void break_bonds(const std::vector<Rupture> &breaks);
+  // the per-atom outputs of owned atom i: its largest K_tt/K_IC
+  void set_ratio(int i, double ratio) { peratom[i][0] = ratio; }
+  // the counters of intact and broken bonds and the damage, from the state
+  void recount();
+
  private:
   enum Rule { ALL, WORST };
   enum FileMode { FILE_AUTO, FILE_NEW, FILE_CONTINUE };

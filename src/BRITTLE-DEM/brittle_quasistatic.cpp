@@ -1,0 +1,572 @@
+/* ----------------------------------------------------------------------
+   BRITTLE-DEM: brittle/quasistatic (see brittle_quasistatic.h)
+
+   The lattice is gathered on rank 0, which solves and chooses the
+   ruptures; every event's ruptures are broadcast and applied on every
+   rank by fix brittle/break (its flags, rupture file and counters), so the
+   answer does not depend on the number of ranks.
+------------------------------------------------------------------------- */
+
+#include "brittle_quasistatic.h"
+
+#include "atom.h"
+#include "bond_brittle.h"
+#include "brittle_face_contact.h"
+#include "brittle_state.h"
+#include "brittle_static_lattice.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_brittle_break.h"
+#include "group.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "output.h"
+#include "update.h"
+#include "variable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace BrittleDEM;
+
+namespace {
+const double FREE = std::numeric_limits<double>::quiet_NaN();
+constexpr double UNLOADED = 1e-8;       // |dn|, |dt| of an unloaded bond, in units of l0
+constexpr double SEPARATED = 1e-10;     // the measured load at unit load against its first value
+constexpr int PACK = 9;                 // doubles per rupture in a broadcast
+
+double numeric_or_null(const char *file, int line, const char *text, LAMMPS *lmp)
+{
+  return strcmp(text, "NULL") == 0 ? FREE : utils::numeric(file, line, text, false, lmp);
+}
+
+// a string from rank 0 to every rank
+std::string broadcast(const std::string &text, MPI_Comm world)
+{
+  int n = (int) text.size();
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  std::string out(n, ' ');
+  int me;
+  MPI_Comm_rank(world, &me);
+  if (me == 0) out = text;
+  MPI_Bcast(&out[0], n, MPI_CHAR, 0, world);
+  return out;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   brittle/quasistatic fix-ID keyword args ...
+------------------------------------------------------------------------- */
+
+void BrittleQuasistatic::parse(int narg, char **arg)
+{
+  if (narg < 1)
+    error->all(FLERR, "Illegal brittle/quasistatic command: expected 'brittle/quasistatic "
+                      "fix-ID displace group dx dy dtheta ... [keyword value ...]'");
+  const int ifix = modify->find_fix(arg[0]);
+  if (ifix < 0) error->all(FLERR, "Brittle/quasistatic: no fix with ID {}", arg[0]);
+  fix = dynamic_cast<FixBrittleBreak *>(modify->fix[ifix]);
+  if (!fix) error->all(FLERR, "Brittle/quasistatic: fix {} is not a fix brittle/break", arg[0]);
+
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    auto need = [&](int n) {
+      if (iarg + n >= narg)
+        error->all(FLERR, "Brittle/quasistatic: keyword {} needs {} value(s)", key, n);
+    };
+    auto group_of = [&](const char *name) {
+      const int g = group->find(name);
+      if (g < 0) error->all(FLERR, "Brittle/quasistatic: group {} does not exist", name);
+      return g;
+    };
+    if (key == "displace") {
+      need(4);
+      Displace d;
+      d.group = group_of(arg[iarg + 1]);
+      for (int c = 0; c < 3; c++) {
+        d.value[c] = numeric_or_null(FLERR, arg[iarg + 2 + c], lmp);
+        if (std::isinf(d.value[c]))
+          error->all(FLERR, "Brittle/quasistatic: displace value {} is not finite", arg[iarg + 2 + c]);
+      }
+      if (std::isnan(d.value[0]) && std::isnan(d.value[1]) && std::isnan(d.value[2]))
+        error->all(FLERR, "Brittle/quasistatic: displace {} holds nothing (all NULL)", arg[iarg + 1]);
+      displace.push_back(d);
+      iarg += 5;
+    } else if (key == "measure") {
+      need(2);
+      measure_group = group_of(arg[iarg + 1]);
+      if (strcmp(arg[iarg + 2], "x") == 0) measure_component = 0;
+      else if (strcmp(arg[iarg + 2], "y") == 0) measure_component = 1;
+      else error->all(FLERR, "Brittle/quasistatic: measure component must be x or y, got {}", arg[iarg + 2]);
+      iarg += 3;
+    } else if (key == "stop") {
+      need(1);
+      const std::string what = arg[iarg + 1];
+      if (what == "ruptures") {
+        need(2);
+        stop_ruptures = utils::bnumeric(FLERR, arg[iarg + 2], false, lmp);
+        if (stop_ruptures < 1)
+          error->all(FLERR, "Brittle/quasistatic: stop ruptures {} must be >= 1", arg[iarg + 2]);
+        iarg += 3;
+      } else if (what == "drop") {
+        need(2);
+        stop_drop = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(stop_drop > 0.0 && stop_drop < 1.0))
+          error->all(FLERR, "Brittle/quasistatic: stop drop {} must be in (0, 1), a fraction of the peak",
+                     arg[iarg + 2]);
+        iarg += 3;
+      } else if (what == "reach") {
+        need(4);
+        for (int c = 0; c < 3; c++) {
+          stop_reach[c] = utils::numeric(FLERR, arg[iarg + 2 + c], false, lmp);
+          if (!std::isfinite(stop_reach[c]))
+            error->all(FLERR, "Brittle/quasistatic: stop reach value {} is not finite", arg[iarg + 2 + c]);
+        }
+        if (!(stop_reach[2] > 0.0))
+          error->all(FLERR, "Brittle/quasistatic: stop reach distance {} must be > 0", arg[iarg + 4]);
+        iarg += 5;
+      } else if (what == "separate") {
+        stop_separate = true;
+        iarg += 2;
+      } else
+        error->all(FLERR, "Brittle/quasistatic: stop must be ruptures, drop, reach or separate, got {}",
+                   what);
+    } else if (key == "series") {
+      need(1);
+      series_file = arg[iarg + 1];
+      if (series_file == "none") series_file.clear();
+      iarg += 2;
+    } else if (key == "dump") {
+      need(1);
+      dump_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dump_every < 0) error->all(FLERR, "Brittle/quasistatic: dump {} must be >= 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "print") {
+      need(1);
+      print_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (print_every < 0) error->all(FLERR, "Brittle/quasistatic: print {} must be >= 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "leave") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "loaded") == 0) leave_loaded = true;
+      else if (strcmp(arg[iarg + 1], "reference") == 0) leave_loaded = false;
+      else error->all(FLERR, "Brittle/quasistatic: leave must be loaded or reference, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "prefix") {
+      need(1);
+      prefix = arg[iarg + 1];
+      iarg += 2;
+    } else if (key == "columns") {
+      need(1);
+      max_columns = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (max_columns < 1) error->all(FLERR, "Brittle/quasistatic: columns {} must be >= 1", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Brittle/quasistatic: unknown keyword {}", key);
+  }
+  if (displace.empty())
+    error->all(FLERR, "Brittle/quasistatic: no displace keyword: nothing loads the lattice");
+  for (const Displace &d : displace)
+    if (group->count(d.group) == 0)
+      error->all(FLERR, "Brittle/quasistatic: group {} of displace has no atoms", group->names[d.group]);
+  // the measured load: by default the first displaced group's first nonzero component
+  if (measure_group < 0)
+    for (const Displace &d : displace) {
+      for (int c = 0; c < 2 && measure_group < 0; c++)
+        if (!std::isnan(d.value[c]) && d.value[c] != 0.0) {
+          measure_group = d.group;
+          measure_component = c;
+        }
+      if (measure_group >= 0) break;
+    }
+  if (measure_group < 0)
+    error->all(FLERR, "Brittle/quasistatic: no displace keyword moves a group in x or y: use measure");
+  bool measured = false;
+  for (const Displace &d : displace)
+    measured |= d.group == measure_group && !std::isnan(d.value[measure_component]);
+  if (!measured)
+    error->all(FLERR, "Brittle/quasistatic: measure {} {}: that component of the group is not displaced",
+               group->names[measure_group], "xy"[measure_component]);
+}
+
+/* ----------------------------------------------------------------------
+   every owned disk and its bonds (once each, from the smaller ID) on
+   rank 0, in atom-ID order, with the imposed displacements
+------------------------------------------------------------------------- */
+
+std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
+{
+  BrittleState state;
+  state.bind(lmp);
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  double **x = atom->x;
+  std::vector<double> mine;
+  double missing = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    const size_t head = mine.size();
+    mine.insert(mine.end(), {(double) tag[i], x[i][0], x[i][1], atom->radius[i], state.theta(i),
+                             (double) atom->mask[i], 0.0});
+    int nlink = 0;
+    for (int m = 0; m < atom->num_bond[i]; m++)
+      if (atom->bond_type[i][m] > 0 && state.find(i, atom->bond_atom[i][m]) < 0) missing += 1.0;
+    for (int s = 0; s < state.nslots; s++) {
+      const tagint p = state.partner(i, s);
+      if (p <= tag[i]) continue;
+      int type = 0;
+      for (int m = 0; m < atom->num_bond[i]; m++)
+        if (atom->bond_atom[i][m] == p) type = atom->bond_type[i][m];
+      if (type < 0) type = 0;    // turned off by delete_bonds: as dropped
+      mine.insert(mine.end(), {(double) p, (double) state.flags(i, s), state.l0(i, s),
+                               state.a0(i, s), (double) type});
+      nlink++;
+    }
+    mine[head + 6] = nlink;
+  }
+  double all_missing = 0.0;
+  MPI_Allreduce(&missing, &all_missing, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (all_missing > 0.0)
+    error->all(FLERR, "Brittle/quasistatic: {} bonds have no reference state yet: issue 'run 0' first",
+               (bigint) all_missing);
+
+  const int nsend = (int) mine.size();
+  std::vector<int> sizes(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&nsend, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + sizes[p - 1];
+    all.resize((size_t) offsets.back() + sizes.back());
+  }
+  MPI_Gatherv(mine.data(), nsend, MPI_DOUBLE, all.data(), sizes.data(), offsets.data(), MPI_DOUBLE, 0,
+              world);
+  if (comm->me != 0) return nullptr;
+
+  // disks in ID order
+  struct Raw {
+    size_t at;
+    tagint tag;
+  };
+  std::vector<Raw> raw;
+  for (size_t q = 0; q < all.size(); q += 7 + 5 * (size_t) all[q + 6]) raw.push_back({q, (tagint) all[q]});
+  std::sort(raw.begin(), raw.end(), [](const Raw &a, const Raw &b) { return a.tag < b.tag; });
+  const int n = (int) raw.size();
+  std::vector<BrittleStaticLattice::Disk> disks(n);
+  std::vector<tagint> tags(n);
+  for (int k = 0; k < n; k++) {
+    const double *v = &all[raw[k].at];
+    disks[k] = {raw[k].tag, v[1], v[2], v[3], v[4], (int) v[5]};
+    tags[k] = raw[k].tag;
+  }
+  auto index_of = [&](tagint t) {
+    const auto it = std::lower_bound(tags.begin(), tags.end(), t);
+    return it != tags.end() && *it == t ? (int) (it - tags.begin()) : -1;
+  };
+  std::vector<BrittleStaticLattice::Link> links;
+  std::string loaded;
+  for (int a = 0; a < n; a++) {
+    const double *v = &all[raw[a].at];
+    for (int s = 0; s < (int) v[6]; s++) {
+      const double *w = v + 7 + 5 * s;
+      const int b = index_of((tagint) w[0]);
+      if (b < 0)
+        error->one(FLERR, "Brittle/quasistatic: atom {} is bonded to atom {}, which does not exist",
+                   disks[a].tag, (tagint) w[0]);
+      BrittleStaticLattice::Link l;
+      l.a = a;
+      l.b = b;
+      l.flags = (int) w[1];
+      l.l0 = w[2];
+      l.type = (int) w[4];
+      double dx = disks[b].x - disks[a].x, dy = disks[b].y - disks[a].y, dz = 0.0;
+      domain->minimum_image(dx, dy, dz);
+      const double len = std::hypot(dx, dy);
+      l.ex = dx / len;
+      l.ey = dy / len;
+      l.line = linear_rows(l.ex, l.ey, l.l0);
+      const ContactKinematics k =
+          contact_kinematics(dx, dy, l.l0, w[3], disks[a].theta, disks[b].theta);
+      const FaceKinematics f = face_kinematics(dx, dy, l.l0, w[3], BrittleState::face_psi(l.flags),
+                                               disks[a].theta, disks[b].theta);
+      face_linear_row(f, l.face_row);
+      l.face_nx = f.nx;
+      l.face_ny = f.ny;
+      l.face_lever = f.lever;
+      // the solver starts from an unloaded lattice
+      const bool broken = l.flags & BrittleState::BROKEN;
+      if (loaded.empty() && ((!broken && (std::fabs(k.dn) > UNLOADED * l.l0 ||
+                                          std::fabs(k.dt) > UNLOADED * l.l0)) ||
+                             (broken && k.dn < -UNLOADED * l.l0)))
+        loaded = fmt::format("bond {}-{} has dn = {:.3g}, dt = {:.3g} (l0 = {:.6g})", disks[a].tag,
+                             disks[b].tag, k.dn, k.dt, l.l0);
+      links.push_back(l);
+    }
+  }
+  if (!loaded.empty())
+    error->one(FLERR,
+               "Brittle/quasistatic starts from an unloaded lattice, but {}: issue it before the "
+               "lattice is loaded (e.g. right after the pre-crack), or leave the last one with "
+               "'leave reference'",
+               loaded);
+
+  // the imposed displacements, per unit load factor
+  std::vector<double> imposed(3 * (size_t) n, FREE);
+  for (int k = 0; k < n; k++)
+    for (const Displace &d : displace) {
+      if (!(disks[k].mask & group->bitmask[d.group])) continue;
+      for (int c = 0; c < 3; c++) {
+        if (std::isnan(d.value[c])) continue;
+        double &slot = imposed[3 * k + c];
+        if (!std::isnan(slot) && slot != d.value[c])
+          error->one(FLERR,
+                     "Brittle/quasistatic: conflicting constraints: atom {} is held at {} = {} "
+                     "and {} by two displace keywords (group {})",
+                     disks[k].tag, c == 0 ? "dx" : c == 1 ? "dy" : "dtheta", slot, d.value[c],
+                     group->names[d.group]);
+        slot = d.value[c];
+      }
+    }
+  StaticSystem::Options options;
+  options.max_columns = max_columns;
+  try {
+    return std::unique_ptr<BrittleStaticLattice>(
+        new BrittleStaticLattice(std::move(disks), std::move(links), std::move(imposed), bond, fix,
+                                 options));
+  } catch (const StaticSingular &e) {
+    error->one(FLERR,
+               "Brittle/quasistatic: {} near atom {}: a part of the lattice can move without "
+               "deforming it. Hold it with displace, or check the bonds there",
+               e.what(), e.disk >= 0 ? tags[e.disk] : 0);
+  }
+  return nullptr;
+}
+
+void BrittleQuasistatic::set_variable(const std::string &name, double value)
+{
+  const int ivar = input->variable->find(name.c_str());
+  if (ivar >= 0 && input->variable->internalstyle(ivar)) {
+    input->variable->internal_set(ivar, value);
+    return;
+  }
+  input->one(fmt::format("variable {} internal {:.17g}", name, value));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BrittleQuasistatic::command(int narg, char **arg)
+{
+  if (!domain->box_exist) error->all(FLERR, "Brittle/quasistatic before the simulation box is defined");
+  bond = BondBrittle::of(lmp);
+  if (!bond) error->all(FLERR, "Brittle/quasistatic requires bond_style brittle");
+  parse(narg, arg);
+  lmp->init();    // the bond style's state, the fix's settings and file, the dumps
+  const double start = MPI_Wtime();
+
+  std::unique_ptr<BrittleStaticLattice> lattice = gather();
+
+  // every rank keeps its owned atoms' present configuration, and the disks'
+  // atom-ID order of rank 0 (the order of the broadcast displacements)
+  BrittleState state;
+  state.bind(lmp);
+  const int nlocal = atom->nlocal;
+  std::vector<double> x0(3 * (size_t) nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    x0[3 * i] = atom->x[i][0];
+    x0[3 * i + 1] = atom->x[i][1];
+    x0[3 * i + 2] = state.theta(i);
+  }
+  std::vector<tagint> tags;
+  int ndisks = lattice ? (int) lattice->disks().size() : 0;
+  MPI_Bcast(&ndisks, 1, MPI_INT, 0, world);
+  tags.resize(ndisks);
+  if (lattice)
+    for (int k = 0; k < ndisks; k++) tags[k] = lattice->disks()[k].tag;
+  MPI_Bcast(tags.data(), ndisks, MPI_LMP_TAGINT, 0, world);
+  std::vector<int> index_of(nlocal);
+  for (int i = 0; i < nlocal; i++)
+    index_of[i] = (int) (std::lower_bound(tags.begin(), tags.end(), atom->tag[i]) - tags.begin());
+
+  // place every owned disk at lambda times the broadcast unit-load field
+  std::vector<double> field(3 * (size_t) ndisks), ratio_unit;
+  auto place = [&](double lambda, bool ratios) {
+    if (lattice) std::copy(lattice->u().begin(), lattice->u().end(), field.begin());
+    MPI_Bcast(field.data(), 3 * ndisks, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
+    std::vector<double> ratio(ndisks, 0.0);
+    if (ratios) {
+      if (lattice) ratio = ratio_unit;
+      MPI_Bcast(ratio.data(), ndisks, MPI_DOUBLE, 0, world);
+    }
+    state.bind(lmp);
+    for (int i = 0; i < nlocal; i++) {
+      const int k = index_of[i];
+      atom->x[i][0] = x0[3 * i] + lambda * field[3 * k];
+      atom->x[i][1] = x0[3 * i + 1] + lambda * field[3 * k + 1];
+      state.set_theta(i, x0[3 * i + 2] + lambda * field[3 * k + 2]);
+      if (ratios) fix->set_ratio(i, lambda * ratio[k]);
+    }
+  };
+
+  FILE *series = nullptr;
+  if (comm->me == 0 && !series_file.empty()) {
+    series = fopen(series_file.c_str(), "w");
+    if (!series) error->one(FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
+    fmt::print(series, "# brittle/quasistatic: event ruptures lambda load displacement load/peak\n"
+                       "# load: the force the displacement of group {} applies along {}; "
+                       "displacement: its imposed {} times lambda\n",
+               group->names[measure_group], "xy"[measure_component], "xy"[measure_component]);
+  }
+  double measure_value = 0.0;
+  for (const Displace &d : displace)
+    if (d.group == measure_group && !std::isnan(d.value[measure_component]))
+      measure_value = d.value[measure_component];
+
+  bigint events = 0, ruptures = 0;
+  double peak = -INFINITY, lambda_peak = 0.0, first = 0.0, lambda_first = 0.0, last = 0.0,
+         lambda_last = 0.0, first_unit_load = 0.0;
+  std::string reason = "stop ruptures";
+  const int measure_bits = group->bitmask[measure_group];
+  while (true) {
+    // rank 0: the next event; 0: go on, 1: stop after it, 2: stop, 3: error
+    int status = 0;
+    std::string message;
+    std::vector<double> packed;
+    double lambda = 0.0;
+    if (comm->me == 0) {
+      try {
+        const std::vector<BrittleStaticLattice::Critical> next = lattice->next_ruptures(ratio_unit);
+        const double unit_load = lattice->reaction(measure_bits, measure_component);
+        if (events == 0) first_unit_load = unit_load;
+        if (next.empty()) {
+          status = 2;
+          reason = "no pair is in tension (the body has separated, or nothing loads it)";
+        } else if (stop_separate && events > 0 &&
+                   std::fabs(unit_load) <= SEPARATED * std::fabs(first_unit_load)) {
+          status = 2;
+          reason = "stop separate (the measured group no longer carries load)";
+        } else {
+          lambda = next.front().lambda;
+          const double load = lambda * unit_load;
+          if (events == 0) first = load, lambda_first = lambda;
+          if (load > peak) peak = load, lambda_peak = lambda;
+          last = load;
+          lambda_last = lambda;
+          const std::vector<double> &u = lattice->u();
+          bool reached = false;
+          for (const auto &c : next) {
+            const auto &l = lattice->links()[c.bond];
+            const auto &da = lattice->disks()[l.a], &db = lattice->disks()[l.b];
+            const double xm = 0.5 * (da.x + db.x + lambda * (u[3 * l.a] + u[3 * l.b]));
+            const double ym = 0.5 * (da.y + db.y + lambda * (u[3 * l.a + 1] + u[3 * l.b + 1]));
+            const double K = lambda * c.K1;
+            packed.insert(packed.end(),
+                          {(double) da.tag, (double) db.tag, K / fix->toughness(l.type), K, xm, ym,
+                           (double) lattice->disks()[c.disk].tag,
+                           (double) lattice->disks()[c.other].tag,
+                           lambda * lambda * lattice->released_unit(c.bond)});
+            reached |= stop_reach[2] > 0.0 &&
+                std::hypot(0.5 * (da.x + db.x) - stop_reach[0], 0.5 * (da.y + db.y) - stop_reach[1]) >
+                    stop_reach[2];
+          }
+          for (const auto &c : next) lattice->break_bond(c.bond);
+          ruptures += (bigint) next.size();
+          if (series)
+            fmt::print(series, "{} {} {:.12g} {:.12g} {:.12g} {:.12g}\n", events + 1, ruptures, lambda,
+                       load, lambda * measure_value, peak > 0.0 ? load / peak : 0.0);
+          if (stop_ruptures > 0 && ruptures >= stop_ruptures) status = 1, reason = "stop ruptures";
+          else if (stop_drop > 0.0 && load < stop_drop * peak)
+            status = 1, reason = fmt::format("stop drop (the load fell below {} of its peak)", stop_drop);
+          else if (reached)
+            status = 1, reason = "stop reach (a rupture beyond the given distance)";
+        }
+      } catch (const StaticSingular &e) {
+        status = 3;
+        message = fmt::format("{} near atom {}: a part of the lattice can move without deforming "
+                              "it", e.what(), e.disk >= 0 ? lattice->disks()[e.disk].tag : 0);
+      } catch (const std::exception &e) {
+        status = 3;
+        message = e.what();
+      }
+    }
+    MPI_Bcast(&status, 1, MPI_INT, 0, world);
+    if (status == 3) {
+      const std::string text = broadcast(message, world);
+      error->all(FLERR, "Brittle/quasistatic: at event {}: {}", events + 1, text);
+    }
+    if (status == 2) break;
+    int npacked = (int) packed.size();
+    MPI_Bcast(&npacked, 1, MPI_INT, 0, world);
+    packed.resize(npacked);
+    MPI_Bcast(packed.data(), npacked, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
+    std::vector<FixBrittleBreak::Rupture> breaks;
+    for (int q = 0; q < npacked; q += PACK) {
+      const double *v = &packed[q];
+      breaks.push_back({(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6],
+                        (tagint) v[7], v[8]});
+    }
+    events++;
+    update->ntimestep++;
+    fix->break_bonds(breaks);
+    const bool stopping = status == 1;
+    if (dump_every > 0 && (events % dump_every == 0 || stopping)) {
+      place(lambda, true);
+      output->write_dump(update->ntimestep);
+    }
+    if (comm->me == 0 && print_every > 0 && (events % print_every == 0 || events == 1))
+      utils::logmesg(lmp,
+                     "brittle/quasistatic: event {}: {} ruptures, lambda {:.8g}, load {:.8g} "
+                     "(peak {:.8g}), {:.1f} s\n",
+                     events, ruptures, lambda, lambda * (lattice ? lattice->reaction(measure_bits, measure_component) : 0.0),
+                     peak, MPI_Wtime() - start);
+    if (stopping) break;
+  }
+  if (series) fclose(series);
+
+  // the configuration left in the atoms
+  double results[7] = {peak, lambda_peak, first, lambda_first, last, lambda_last, (double) ruptures};
+  MPI_Bcast(results, 7, MPI_DOUBLE, 0, world);
+  ruptures = (bigint) results[6];
+  if (leave_loaded && events > 0) {
+    place(results[5], false);
+    for (int i = 0; i < nlocal; i++) {
+      atom->v[i][0] = atom->v[i][1] = atom->v[i][2] = 0.0;
+      atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
+    }
+  } else {
+    for (int i = 0; i < nlocal; i++) {
+      atom->x[i][0] = x0[3 * i];
+      atom->x[i][1] = x0[3 * i + 1];
+      state.set_theta(i, x0[3 * i + 2]);
+    }
+  }
+  fix->recount();
+
+  set_variable(prefix + "_peak", results[0]);
+  set_variable(prefix + "_lambda_peak", results[1]);
+  set_variable(prefix + "_first", results[2]);
+  set_variable(prefix + "_lambda_first", results[3]);
+  set_variable(prefix + "_last", results[4]);
+  set_variable(prefix + "_ruptures", (double) ruptures);
+  set_variable(prefix + "_events", (double) events);
+  const std::string why = broadcast(reason, world);
+  if (comm->me == 0) {
+    const auto &n = lattice->system().counters();
+    utils::logmesg(lmp,
+                   "brittle/quasistatic: {} events, {} ruptures; stopped: {}. Peak load {:.10g} "
+                   "at lambda {:.10g}; first rupture at load {:.10g} (lambda {:.10g}). {} "
+                   "factorisations ({}), {} column solves, {} solves, {} contact iterations; "
+                   "{:.2f} s (factorising {:.2f}, columns {:.2f}, solves {:.2f}, topology {:.2f})\n",
+                   events, ruptures, why, results[0], results[1], results[2], results[3],
+                   n.factorizations, StaticFactor::name(), n.column_solves, n.solves,
+                   n.contact_iterations, MPI_Wtime() - start, n.seconds_factor, n.seconds_columns,
+                   n.seconds_solve, n.seconds_topology);
+  }
+}
