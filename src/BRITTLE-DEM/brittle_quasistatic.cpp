@@ -41,6 +41,7 @@ const double FREE = std::numeric_limits<double>::quiet_NaN();
 constexpr double UNLOADED = 1e-8;       // |dn|, |dt| of an unloaded bond, in units of l0
 constexpr double SEPARATED = 1e-10;     // the measured load at unit load against its first value
 constexpr int PACK = 9;                 // doubles per rupture in a broadcast
+constexpr int HEAD = 10;                // doubles per atom before its bonds, in the gather
 
 double numeric_or_null(const char *file, int line, const char *text, LAMMPS *lmp)
 {
@@ -92,9 +93,19 @@ void BrittleQuasistatic::parse(int narg, char **arg)
       Displace d;
       d.group = group_of(arg[iarg + 1]);
       for (int c = 0; c < 3; c++) {
-        d.value[c] = numeric_or_null(FLERR, arg[iarg + 2 + c], lmp);
+        const char *text = arg[iarg + 2 + c];
+        if (strncmp(text, "v_", 2) == 0) {
+          d.var[c] = text + 2;
+          const int ivar = input->variable->find(d.var[c].c_str());
+          if (ivar < 0) error->all(FLERR, "Brittle/quasistatic: variable {} does not exist", d.var[c]);
+          if (!input->variable->atomstyle(ivar))
+            error->all(FLERR, "Brittle/quasistatic: variable {} is not atom-style", d.var[c]);
+          d.value[c] = 0.0;
+          continue;
+        }
+        d.value[c] = numeric_or_null(FLERR, text, lmp);
         if (std::isinf(d.value[c]))
-          error->all(FLERR, "Brittle/quasistatic: displace value {} is not finite", arg[iarg + 2 + c]);
+          error->all(FLERR, "Brittle/quasistatic: displace value {} is not finite", text);
       }
       if (std::isnan(d.value[0]) && std::isnan(d.value[1]) && std::isnan(d.value[2]))
         error->all(FLERR, "Brittle/quasistatic: displace {} holds nothing (all NULL)", arg[iarg + 1]);
@@ -181,7 +192,7 @@ void BrittleQuasistatic::parse(int narg, char **arg)
   if (measure_group < 0)
     for (const Displace &d : displace) {
       for (int c = 0; c < 2 && measure_group < 0; c++)
-        if (!std::isnan(d.value[c]) && d.value[c] != 0.0) {
+        if (!d.var[c].empty() || (!std::isnan(d.value[c]) && d.value[c] != 0.0)) {
           measure_group = d.group;
           measure_component = c;
         }
@@ -189,12 +200,47 @@ void BrittleQuasistatic::parse(int narg, char **arg)
     }
   if (measure_group < 0)
     error->all(FLERR, "Brittle/quasistatic: no displace keyword moves a group in x or y: use measure");
-  bool measured = false;
+}
+
+/* ----------------------------------------------------------------------
+   the imposed displacements of the owned atoms; two displace keywords
+   may hold one atom's component only at the same value
+------------------------------------------------------------------------- */
+
+std::vector<double> BrittleQuasistatic::imposed_here()
+{
+  const int nlocal = atom->nlocal;
+  std::vector<double> held(3 * (size_t) nlocal, FREE), values(nlocal);
+  std::string conflict;
   for (const Displace &d : displace)
-    measured |= d.group == measure_group && !std::isnan(d.value[measure_component]);
-  if (!measured)
-    error->all(FLERR, "Brittle/quasistatic: measure {} {}: that component of the group is not displaced",
-               group->names[measure_group], "xy"[measure_component]);
+    for (int c = 0; c < 3; c++) {
+      if (d.var[c].empty() && std::isnan(d.value[c])) continue;
+      if (!d.var[c].empty()) {
+        const int ivar = input->variable->find(d.var[c].c_str());
+        input->variable->compute_atom(ivar, d.group, values.data(), 1, 0);
+      }
+      for (int i = 0; i < nlocal; i++) {
+        if (!(atom->mask[i] & group->bitmask[d.group])) continue;
+        const double v = d.var[c].empty() ? d.value[c] : values[i];
+        if (!std::isfinite(v))
+          error->one(FLERR, "Brittle/quasistatic: variable {} is {} at atom {}", d.var[c], v,
+                     atom->tag[i]);
+        double &slot = held[3 * i + c];
+        if (!std::isnan(slot) && slot != v && conflict.empty())
+          conflict = fmt::format("atom {} is held at {} = {} and {} (group {})", atom->tag[i],
+                                 c == 0 ? "dx" : c == 1 ? "dy" : "dtheta", slot, v,
+                                 group->names[d.group]);
+        slot = v;
+      }
+    }
+  int bad = !conflict.empty(), any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) {
+    if (bad) error->one(FLERR, "Brittle/quasistatic: conflicting constraints: {}", conflict);
+    MPI_Barrier(world);
+    error->all(FLERR, "Brittle/quasistatic: conflicting constraints");
+  }
+  return held;
 }
 
 /* ----------------------------------------------------------------------
@@ -204,6 +250,7 @@ void BrittleQuasistatic::parse(int narg, char **arg)
 
 std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
 {
+  const std::vector<double> held = imposed_here();
   BrittleState state;
   state.bind(lmp);
   const int nlocal = atom->nlocal;
@@ -214,7 +261,8 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
   for (int i = 0; i < nlocal; i++) {
     const size_t head = mine.size();
     mine.insert(mine.end(), {(double) tag[i], x[i][0], x[i][1], atom->radius[i], state.theta(i),
-                             (double) atom->mask[i], 0.0});
+                             (double) atom->mask[i], held[3 * i], held[3 * i + 1], held[3 * i + 2],
+                             0.0});
     int nlink = 0;
     for (int m = 0; m < atom->num_bond[i]; m++)
       if (atom->bond_type[i][m] > 0 && state.find(i, atom->bond_atom[i][m]) < 0) missing += 1.0;
@@ -229,7 +277,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
                                state.a0(i, s), (double) type});
       nlink++;
     }
-    mine[head + 6] = nlink;
+    mine[head + HEAD - 1] = nlink;
   }
   double all_missing = 0.0;
   MPI_Allreduce(&missing, &all_missing, 1, MPI_DOUBLE, MPI_SUM, world);
@@ -255,7 +303,8 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
     tagint tag;
   };
   std::vector<Raw> raw;
-  for (size_t q = 0; q < all.size(); q += 7 + 5 * (size_t) all[q + 6]) raw.push_back({q, (tagint) all[q]});
+  for (size_t q = 0; q < all.size(); q += HEAD + 5 * (size_t) all[q + HEAD - 1])
+    raw.push_back({q, (tagint) all[q]});
   std::sort(raw.begin(), raw.end(), [](const Raw &a, const Raw &b) { return a.tag < b.tag; });
   const int n = (int) raw.size();
   std::vector<BrittleStaticLattice::Disk> disks(n);
@@ -273,8 +322,8 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
   std::string loaded;
   for (int a = 0; a < n; a++) {
     const double *v = &all[raw[a].at];
-    for (int s = 0; s < (int) v[6]; s++) {
-      const double *w = v + 7 + 5 * s;
+    for (int s = 0; s < (int) v[HEAD - 1]; s++) {
+      const double *w = v + HEAD + 5 * s;
       const int b = index_of((tagint) w[0]);
       if (b < 0)
         error->one(FLERR, "Brittle/quasistatic: atom {} is bonded to atom {}, which does not exist",
@@ -317,22 +366,9 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
                loaded);
 
   // the imposed displacements, per unit load factor
-  std::vector<double> imposed(3 * (size_t) n, FREE);
+  std::vector<double> imposed(3 * (size_t) n);
   for (int k = 0; k < n; k++)
-    for (const Displace &d : displace) {
-      if (!(disks[k].mask & group->bitmask[d.group])) continue;
-      for (int c = 0; c < 3; c++) {
-        if (std::isnan(d.value[c])) continue;
-        double &slot = imposed[3 * k + c];
-        if (!std::isnan(slot) && slot != d.value[c])
-          error->one(FLERR,
-                     "Brittle/quasistatic: conflicting constraints: atom {} is held at {} = {} "
-                     "and {} by two displace keywords (group {})",
-                     disks[k].tag, c == 0 ? "dx" : c == 1 ? "dy" : "dtheta", slot, d.value[c],
-                     group->names[d.group]);
-        slot = d.value[c];
-      }
-    }
+    for (int c = 0; c < 3; c++) imposed[3 * k + c] = all[raw[k].at + 6 + c];
   StaticSystem::Options options;
   options.max_columns = max_columns;
   try {
@@ -418,19 +454,41 @@ void BrittleQuasistatic::command(int narg, char **arg)
   if (comm->me == 0 && !series_file.empty()) {
     series = fopen(series_file.c_str(), "w");
     if (!series) error->one(FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
-    fmt::print(series, "# brittle/quasistatic: event ruptures lambda load displacement load/peak\n"
-                       "# load: the force the displacement of group {} applies along {}; "
-                       "displacement: its imposed {} times lambda\n",
+    fmt::print(series, "# brittle/quasistatic, one line per event: step ruptures lambda load "
+                       "displacement fraction\n"
+                       "# load: the force the displacement of group {} applies along {}, "
+                       "displacement: its mean imposed {} times lambda, fraction: load / peak\n",
                group->names[measure_group], "xy"[measure_component], "xy"[measure_component]);
   }
+  // the measured displacement: the mean imposed value over the measured group;
+  // the load is the force along it, positive where it pushes the way it moves
   double measure_value = 0.0;
-  for (const Displace &d : displace)
-    if (d.group == measure_group && !std::isnan(d.value[measure_component]))
-      measure_value = d.value[measure_component];
+  if (lattice) {
+    double sum = 0.0;
+    int count = 0;
+    for (size_t k = 0; k < lattice->disks().size(); k++)
+      if (lattice->disks()[k].mask & group->bitmask[measure_group]) {
+        const double v = lattice->imposed()[3 * k + measure_component];
+        if (!std::isnan(v)) sum += v, count++;
+      }
+    measure_value = count ? sum / count : 0.0;
+  }
+  const double sense = measure_value < 0.0 ? -1.0 : 1.0;
+  // every disk of the measured group must have that component imposed
+  int unheld = 0;
+  if (lattice)
+    for (size_t k = 0; k < lattice->disks().size(); k++)
+      unheld += (lattice->disks()[k].mask & group->bitmask[measure_group]) &&
+          std::isnan(lattice->imposed()[3 * k + measure_component]);
+  MPI_Bcast(&unheld, 1, MPI_INT, 0, world);
+  if (unheld)
+    error->all(FLERR, "Brittle/quasistatic: measure {} {}: {} disks of the group do not have that "
+                      "component displaced", group->names[measure_group], "xy"[measure_component],
+               unheld);
 
   bigint events = 0, ruptures = 0;
   double peak = -INFINITY, lambda_peak = 0.0, first = 0.0, lambda_first = 0.0, last = 0.0,
-         lambda_last = 0.0, first_unit_load = 0.0;
+         lambda_last = 0.0, first_unit_load = 0.0, first_x = 0.0, first_y = 0.0;
   std::string reason = "stop ruptures";
   const int measure_bits = group->bitmask[measure_group];
   while (true) {
@@ -442,7 +500,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
     if (comm->me == 0) {
       try {
         const std::vector<BrittleStaticLattice::Critical> next = lattice->next_ruptures(ratio_unit);
-        const double unit_load = lattice->reaction(measure_bits, measure_component);
+        const double unit_load = sense * lattice->reaction(measure_bits, measure_component);
         if (events == 0) first_unit_load = unit_load;
         if (next.empty()) {
           status = 2;
@@ -478,7 +536,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
           for (const auto &c : next) lattice->break_bond(c.bond);
           ruptures += (bigint) next.size();
           if (series)
-            fmt::print(series, "{} {} {:.12g} {:.12g} {:.12g} {:.12g}\n", events + 1, ruptures, lambda,
+            fmt::print(series, "{} {} {:.12g} {:.12g} {:.12g} {:.12g}\n", update->ntimestep + 1, ruptures, lambda,
                        load, lambda * measure_value, peak > 0.0 ? load / peak : 0.0);
           if (stop_ruptures > 0 && ruptures >= stop_ruptures) status = 1, reason = "stop ruptures";
           else if (stop_drop > 0.0 && load < stop_drop * peak)
@@ -506,6 +564,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
     packed.resize(npacked);
     MPI_Bcast(packed.data(), npacked, MPI_DOUBLE, 0, world);
     MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
+    if (events == 0 && npacked >= PACK) first_x = packed[4], first_y = packed[5];
     std::vector<FixBrittleBreak::Rupture> breaks;
     for (int q = 0; q < npacked; q += PACK) {
       const double *v = &packed[q];
@@ -524,8 +583,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
       utils::logmesg(lmp,
                      "brittle/quasistatic: event {}: {} ruptures, lambda {:.8g}, load {:.8g} "
                      "(peak {:.8g}), {:.1f} s\n",
-                     events, ruptures, lambda, lambda * (lattice ? lattice->reaction(measure_bits, measure_component) : 0.0),
-                     peak, MPI_Wtime() - start);
+                     events, ruptures, lambda, last, peak, MPI_Wtime() - start);
     if (stopping) break;
   }
   if (series) fclose(series);
@@ -554,8 +612,11 @@ void BrittleQuasistatic::command(int narg, char **arg)
   set_variable(prefix + "_first", results[2]);
   set_variable(prefix + "_lambda_first", results[3]);
   set_variable(prefix + "_last", results[4]);
+  set_variable(prefix + "_lambda_last", results[5]);
   set_variable(prefix + "_ruptures", (double) ruptures);
   set_variable(prefix + "_events", (double) events);
+  set_variable(prefix + "_first_x", first_x);
+  set_variable(prefix + "_first_y", first_y);
   const std::string why = broadcast(reason, world);
   if (comm->me == 0) {
     const auto &n = lattice->system().counters();

@@ -33,7 +33,8 @@ class BrittleQuasistatic : public Command {
  private:
   struct Displace {
     int group;
-    double value[3];    // x, y, theta per unit load; NaN: free
+    double value[3];      // x, y, theta per unit load; NaN: free
+    std::string var[3];   // or an atom-style variable's name, evaluated per atom
   };
   std::vector<Displace> displace;
   int measure_group = -1, measure_component = -1;
@@ -50,6 +51,8 @@ class BrittleQuasistatic : public Command {
   class BondBrittle *bond = nullptr;
 
   void parse(int, char **);
+  // per owned atom, the imposed (x, y, theta) at unit load, NaN where free
+  std::vector<double> imposed_here();
   std::unique_ptr<BrittleStaticLattice> gather();
   void set_variable(const std::string &name, double value);
 };

@@ -71,6 +71,7 @@ BrittleStaticLattice::BrittleStaticLattice(std::vector<Disk> disks, std::vector<
   }
   in_group.assign(n, 0);
   for (int k = 0; k < n; k++) in_group[k] = (disk[k].mask & fix->groupbit) != 0;
+  held = imposed;
   sys.reset(new StaticSystem(n, std::move(rows), std::move(imposed), std::move(xy), options));
 }
 

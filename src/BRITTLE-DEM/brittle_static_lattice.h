@@ -60,6 +60,7 @@ class BrittleStaticLattice {
 
   const std::vector<double> &u() const { return displacement; }
   const std::vector<Disk> &disks() const { return disk; }
+  const std::vector<double> &imposed() const { return held; }
   const std::vector<Link> &links() const { return link; }
   const BrittleDEM::StaticSystem &system() const { return *sys; }
   // the elastic energy bond b holds at unit load (released when it breaks)
@@ -77,6 +78,7 @@ class BrittleStaticLattice {
   std::vector<int> first, bonds_of;    // the links of every disk
   std::vector<double> displacement, forces;
   std::vector<char> in_group;
+  std::vector<double> held;    // the imposed displacements at unit load
 
   double line_dn(int b) const;
   double line_dt(int b) const;
