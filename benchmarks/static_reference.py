@@ -66,8 +66,9 @@ def dofs(idx, comp):
 
 
 # ---------------------------------------------------------------- panels
-def panel(kind, aL, Ld):
-    """MODEL.md 6's panel: returns Sigma_max sqrt(L)/K_IC and the first rupture."""
+def panel(kind, aL, Ld, ruptures=1):
+    """MODEL.md 6's panel: returns Sigma_max sqrt(L)/K_IC, the first rupture and the
+    number of bonds cut; panel.records holds every rupture grown (ruptures of them)."""
     L = Ld
     ny = round(3 * L / ROW) + 1
     x = hex_rows(Ld, ny)
@@ -90,9 +91,10 @@ def panel(kind, aL, Ld):
         gone = across & (((mid[:, 0] - (x[:, 0].min() - 0.5)) < a) | (((x[:, 0].max() + 0.5) - mid[:, 0]) < a))
     s.alive &= ~gone
     ntop = len(top)
-    rec = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), np.ones(len(x), bool), 1,
+    rec = bs.grow(s, bs.Criterion(1.0, 1.0, E, NU), np.ones(len(x), bool), ruptures,
                   reaction=lambda f: f[dofs(top, 1)].sum() / ntop)
     panel.size = (len(x), len(lat.bonds))
+    panel.records = rec
     return rec[0]["load"] * math.sqrt(L), rec[0], int(gone.sum())
 
 

@@ -144,12 +144,8 @@ void BrittleQuasistatic::parse(int narg, char **arg)
         if (!(stop_reach[2] > 0.0))
           error->all(FLERR, "Brittle/quasistatic: stop reach distance {} must be > 0", arg[iarg + 4]);
         iarg += 5;
-      } else if (what == "separate") {
-        stop_separate = true;
-        iarg += 2;
       } else
-        error->all(FLERR, "Brittle/quasistatic: stop must be ruptures, drop, reach or separate, got {}",
-                   what);
+        error->all(FLERR, "Brittle/quasistatic: stop must be ruptures, drop or reach, got {}", what);
     } else if (key == "series") {
       need(1);
       series_file = arg[iarg + 1];
@@ -505,10 +501,9 @@ void BrittleQuasistatic::command(int narg, char **arg)
         if (next.empty()) {
           status = 2;
           reason = "no pair is in tension (the body has separated, or nothing loads it)";
-        } else if (stop_separate && events > 0 &&
-                   std::fabs(unit_load) <= SEPARATED * std::fabs(first_unit_load)) {
+        } else if (events > 0 && std::fabs(unit_load) <= SEPARATED * std::fabs(first_unit_load)) {
           status = 2;
-          reason = "stop separate (the measured group no longer carries load)";
+          reason = "the body has separated (the measured group carries no load)";
         } else {
           lambda = next.front().lambda;
           const double load = lambda * unit_load;

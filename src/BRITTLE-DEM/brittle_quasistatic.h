@@ -41,7 +41,6 @@ class BrittleQuasistatic : public Command {
   bigint stop_ruptures = -1;
   double stop_drop = 0.0;
   double stop_reach[3] = {0.0, 0.0, -1.0};
-  bool stop_separate = false;
   std::string series_file;
   int dump_every = 0, print_every = 10, max_columns = 400;
   bool leave_loaded = true;

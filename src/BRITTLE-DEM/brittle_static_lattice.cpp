@@ -18,7 +18,8 @@ using namespace LAMMPS_NS;
 using namespace BrittleDEM;
 
 namespace {
-constexpr double TIE = 1e-12;    // rule all: load factors this close break together
+constexpr double TIE = 1e-12;         // rule all: load factors this close break together
+constexpr double ROUNDOFF = 1e-10;    // K_tt against the first solve's largest: zero
 
 BondSample sample(const BondBrittle::DiskBond &b)
 {
@@ -126,6 +127,7 @@ BrittleStaticLattice::next_ruptures(std::vector<double> &ratio_unit)
   const int n = (int) disk.size();
   ratio_unit.assign(n, 0.0);
   std::vector<Critical> found;
+  double top = 0.0;
   std::vector<BondBrittle::DiskBond> mine;
   std::vector<int> which;
   for (int k = 0; k < n; k++) {
@@ -175,8 +177,15 @@ BrittleStaticLattice::next_ruptures(std::vector<double> &ratio_unit)
                     const double kic = fix->toughness(bc.type);
                     ratio_unit[k] = std::max(ratio_unit[k], K1 / kic);
                     if (K1 > 0.0) found.push_back({kic / K1, K1, which[c], k, mine[o].partner});
+                    top = std::max(top, K1);
                   });
   }
+  // a K_tt this far below the first solve's largest is round-off: a body
+  // cut through, or unloaded, has no pair in tension
+  if (k_scale == 0.0) k_scale = top;
+  found.erase(std::remove_if(found.begin(), found.end(),
+                             [&](const Critical &c) { return c.K1 <= ROUNDOFF * k_scale; }),
+              found.end());
   if (found.empty()) return found;
 
   // the smallest load factor; ties to the smaller bond IDs, then disk

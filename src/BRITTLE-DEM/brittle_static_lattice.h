@@ -79,6 +79,7 @@ class BrittleStaticLattice {
   std::vector<double> displacement, forces;
   std::vector<char> in_group;
   std::vector<double> held;    // the imposed displacements at unit load
+  double k_scale = 0.0;        // the largest K_tt at unit load of the first solve
 
   double line_dn(int b) const;
   double line_dt(int b) const;

@@ -1,0 +1,121 @@
+"""brittle/quasistatic against the independent Python solver
+(python/brittle_static.py, scipy's sparse LU and its own assembly) and
+against MODEL.md 6: the same ruptures in the same order, each at the same
+load factor to 1e-9, on the tension panels (MT and DENT, L/d 11 and 22)
+and the beam (L/d 22); the same sequence on 1 and 2 ranks; the decks'
+quasi-static mode with the dynamic decks' result keys.
+
+    test_quasistatic.py LMP MPIEXEC SOURCE_DIR
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+lmp, mpiexec, src = os.path.abspath(sys.argv[1]), sys.argv[2], os.path.abspath(sys.argv[3])
+sys.path.insert(0, os.path.join(src, "python"))
+sys.path.insert(0, os.path.join(src, "benchmarks"))
+import static_reference as sr  # noqa: E402
+
+failed = checks = 0
+RUPTURES = 14
+
+
+def check(ok, what):
+    global failed, checks
+    print(f"{'ok  ' if ok else 'FAIL'} {what}")
+    failed += not ok
+    checks += 1
+
+
+def run(deck, vars_, ranks=1):
+    cmd = ([mpiexec, "-np", str(ranks), "--allow-run-as-root", "--oversubscribe"] if ranks > 1 else [])
+    cmd += [lmp, "-log", "none", "-in", deck]
+    for name, value in vars_:
+        cmd += ["-var", name, str(value)]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=os.path.dirname(deck) if False else None)
+    if p.returncode != 0:
+        print(p.stdout[-2000:], p.stderr[-2000:])
+    return p
+
+
+def records(path):
+    """(step, xmid, ymid) of each rupture"""
+    out = []
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                v = line.split()
+                out.append((int(v[0]), float(v[3]), float(v[4])))
+    return out
+
+
+def series(path):
+    """lambda per event"""
+    with open(path) as f:
+        return [float(line.split()[2]) for line in f if not line.startswith("#")]
+
+
+def compare(name, py, deck_recs, deck_lambda):
+    """the deck's ruptures (midpoints: loaded, so within 0.05 d) and load
+    factors against the Python records, as many as both have"""
+    n = min(len(py), len(deck_recs), RUPTURES)
+    same = all(math.hypot(py[k]["xmid"] - deck_recs[k][1], py[k]["ymid"] - deck_recs[k][2]) < 0.05
+               for k in range(n))
+    worst = max(abs(deck_lambda[k] / py[k]["factor"] - 1) for k in range(n))
+    check(n >= 8 and same and worst < 1e-9,
+          f"{name}: {n} ruptures in the same order, load factors within {worst:.2e} of the Python solver's")
+    return worst
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    panel_deck = os.path.join(src, "examples", "tension-panel", "in.panel")
+    for kind, Ld in (("mt", 11), ("dent", 11), ("mt", 22), ("dent", 22)):
+        value, _, _ = sr.panel(kind, 4 / 22, Ld, ruptures=RUPTURES)
+        py = sr.panel.records
+        rup, ser, res = (os.path.join(tmp, f"{kind}{Ld}.{e}") for e in ("rup", "ser", "json"))
+        p = run(panel_deck, [("scene", kind), ("Ld", Ld), ("solver", "quasistatic"), ("rule", "worst"),
+                             ("contact", "no"), ("ruptures", rup), ("series", ser), ("result", res),
+                             ("drop", 0.05)])
+        check(p.returncode == 0, f"panel {kind} L/d {Ld}: the deck runs")
+        if p.returncode != 0:
+            continue
+        compare(f"panel {kind} 4/22 L/d {Ld}", py, records(rup), series(ser))
+        line = json.loads(open(res).read().splitlines()[-1])
+        check(abs(line["value"] / value - 1) < 1e-6 and line["solver"] == "quasistatic",
+              f"panel {kind} L/d {Ld}: Sigma_max sqrt(L) {line['value']} = Python {value:.6f}")
+
+    # MODEL.md 6's table: the exact model within 0.1% (its printed digits)
+    model = {("mt", 44): 1.2449, ("dent", 44): 1.2401}
+    for (kind, Ld), want in model.items():
+        res = os.path.join(tmp, f"model{kind}.json")
+        run(panel_deck, [("scene", kind), ("Ld", Ld), ("solver", "quasistatic"), ("result", res), ("drop", 0.9)])
+        got = json.loads(open(res).read().splitlines()[-1])["value"]
+        check(abs(got / want - 1) < 1e-3, f"panel {kind} 4/22 L/d {Ld}: {got:.5f} against MODEL.md 6's {want}")
+
+    # the beam: the deck's growth against the Python solver's
+    s, lat, crit, reaction, tip, info = sr.beam(22)
+    py = sr.bs.grow(s, sr.bs.Criterion(1.0, 1.0, sr.E, sr.NU), crit, RUPTURES, reaction=reaction)
+    beam_deck = os.path.join(src, "examples", "beam", "in.beam")
+    rup, ser = os.path.join(tmp, "beam.rup"), os.path.join(tmp, "beam.ser")
+    p = run(beam_deck, [("Ld", 22), ("solver", "quasistatic"), ("rule", "worst"), ("contact", "no"), ("crackcontact", "no"),
+                        ("ruptures", rup), ("series", ser), ("kinktool", "no"), ("dump", "no"),
+                        ("stop", 0.5)])
+    check(p.returncode == 0, "beam L/d 22: the deck runs")
+    if p.returncode == 0:
+        compare("beam L/d 22", py, records(rup), series(ser))
+
+    # two ranks: the same sequence and load factors as one
+    one, two = (os.path.join(tmp, f"np{n}.rup") for n in (1, 2))
+    sers = [os.path.join(tmp, f"np{n}.ser") for n in (1, 2)]
+    for ranks, rup, ser in ((1, one, sers[0]), (2, two, sers[1])):
+        run(panel_deck, [("scene", "mt"), ("Ld", 22), ("solver", "quasistatic"), ("ruptures", rup),
+                         ("series", ser), ("drop", 0.3)], ranks)
+    a, b = [(r[0],) for r in records(one)], [(r[0],) for r in records(two)]
+    ids = lambda path: [tuple(line.split()[:3]) for line in open(path) if not line.startswith("#")]
+    check(len(ids(one)) > 10 and ids(one) == ids(two) and series(sers[0]) == series(sers[1]),
+          f"MT L/d 22: {len(ids(one))} ruptures, identical on 1 and 2 ranks (IDs, steps and load factors)")
+print(f"{checks - failed} passed, {failed} failed")
+sys.exit(1 if failed else 0)
