@@ -27,11 +27,13 @@
 #include "variable.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <mpi.h>
+#include <thread>
 
 using namespace LAMMPS_NS;
 using namespace BrittleDEM;
@@ -46,6 +48,21 @@ constexpr int HEAD = 10;                // doubles per atom before its bonds, in
 double numeric_or_null(const char *file, int line, const char *text, LAMMPS *lmp)
 {
   return strcmp(text, "NULL") == 0 ? FREE : utils::numeric(file, line, text, false, lmp);
+}
+
+// a broadcast from rank 0 that the other ranks wait for asleep: rank 0 may
+// be factorising for a minute, and a busy-polling rank would take the core
+// its BLAS threads need
+void bcast_from_busy_root(void *buf, int count, MPI_Datatype type, MPI_Comm world)
+{
+  MPI_Request request;
+  MPI_Ibcast(buf, count, type, 0, world, &request);
+  int done = 0;
+  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  while (!done) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  }
 }
 
 // a string from rank 0 to every rank
@@ -416,7 +433,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
   }
   std::vector<tagint> tags;
   int ndisks = lattice ? (int) lattice->disks().size() : 0;
-  MPI_Bcast(&ndisks, 1, MPI_INT, 0, world);
+  bcast_from_busy_root(&ndisks, 1, MPI_INT, world);
   tags.resize(ndisks);
   if (lattice)
     for (int k = 0; k < ndisks; k++) tags[k] = lattice->disks()[k].tag;
@@ -548,7 +565,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
         message = e.what();
       }
     }
-    MPI_Bcast(&status, 1, MPI_INT, 0, world);
+    bcast_from_busy_root(&status, 1, MPI_INT, world);
     if (status == 3) {
       const std::string text = broadcast(message, world);
       error->all(FLERR, "Brittle/quasistatic: at event {}: {}", events + 1, text);
