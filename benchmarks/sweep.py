@@ -11,6 +11,8 @@ already in the results file are skipped, so an interrupted sweep resumes.
     /usr/bin/python3 benchmarks/sweep.py run --preset quick          # L/d <= 22, ~10 min on 2 cores
     /usr/bin/python3 benchmarks/sweep.py run --preset full --jobs 2  # everything (hours)
     /usr/bin/python3 benchmarks/sweep.py run --preset full --ranks 2 --jobs 1 --only Ld=88
+    /usr/bin/python3 benchmarks/sweep.py run --preset full --solver quasistatic   # brittle/quasistatic, minutes
+    /usr/bin/python3 benchmarks/sweep.py run --preset large --solver quasistatic  # L/d 176 and 352
     /usr/bin/python3 benchmarks/sweep.py list --preset full
     /usr/bin/python3 benchmarks/sweep.py import benchmarks/results/mixed_mode.runs.jsonl
     /usr/bin/python3 benchmarks/report.py                            # REPORT.md from the results
@@ -70,6 +72,12 @@ class Case:
 
 
 def preset(name):
+    if name == "large":    # for the quasi-static command: sizes the dynamic decks cannot reach
+        cases = [Case(scene, 176, aL=a) for scene in ("mt", "dent") for a in AL]
+        cases += [Case(scene, 352, aL="4/22") for scene in ("mt", "dent")]
+        cases += [Case(scene, 176, phi="PI/6", aL="4/22") for scene in ("mt", "dent")]
+        cases.append(Case("beam", 176, rates=(80, 160)))
+        return cases
     cases = []
     lds = [11, 22] if name == "quick" else [11, 22, 44, 88]
     for Ld in lds:
@@ -195,6 +203,57 @@ def cmd_run_static(args, cases):
     return 0
 
 
+def run_quasistatic(args, case, workdir):
+    """The deck of the case with -var solver quasistatic (brittle/quasistatic):
+    its JSON line, with the wall time and memory of the process."""
+    deck_rel, fixed = SCENES[case.scene]
+    result = os.path.join(workdir, case.key() + ".quasistatic.json")
+    variables = dict(fixed, Ld=case.Ld, phi=case.phi, solver="quasistatic", result=result, **case.params)
+    if case.scene in ("beam", "biaxial"):
+        stem = os.path.join(workdir, case.key())
+        variables.update(ruptures=stem + ".ruptures", series=stem + ".series", dump="no",
+                         kinkfile=stem + ".kink", pathfile=stem + ".path.json")
+    if case.scene == "biaxial":    # its crack-face check reads the final lattice and bonds
+        variables.update(dump="yes", lattice=stem + ".lattice", bonds=stem + ".bonds")
+    deck = os.path.join(ROOT, deck_rel)
+    cmd = [args.launcher, "-in", deck, "-log", "none", "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    start = time.time()
+    line, usage = run_for_line(cmd, os.path.join(ROOT, os.path.dirname(deck_rel)), result)
+    line.update(key=case.key() + "-quasistatic", case=case.key(), process_s=round(time.time() - start, 2),
+                peak_rss_mb=round(usage.ru_maxrss / 1024.0, 1),
+                command=reproduce(cmd, deck, deck_rel, result))
+    return line
+
+
+def cmd_run_quasistatic(args, cases):
+    path = os.path.join(args.results, "quasistatic.jsonl")
+    have = load_runs(path)
+    todo = [c for c in cases if c.key() + "-quasistatic" not in have]
+    todo.sort(key=lambda c: c.cost())
+    print(f"brittle/quasistatic: {len(todo)} cases to do, one at a time", flush=True)
+    workdir = tempfile.mkdtemp(prefix="sweep-qs.")
+    start = time.time()
+    failed = 0
+    with open(path, "a") as out:
+        for n, c in enumerate(todo, 1):
+            try:
+                line = run_quasistatic(args, c, workdir)
+            except RuntimeError as e:
+                failed += 1
+                print(f"FAILED {c.key()}: {e}", file=sys.stderr, flush=True)
+                continue
+            out.write(json.dumps(line) + "\n")
+            out.flush()
+            err = line.get("error")
+            err = f"{100 * err:+.2f}% vs LEFM" if isinstance(err, (int, float)) else ""
+            print(f"[{n}/{len(todo)}] {line['key']}: value {line['value']} {err}, {line['process_s']:.1f} s, "
+                  f"{line['peak_rss_mb']} MB | elapsed {(time.time() - start) / 60:.1f} min", flush=True)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return 1 if failed else 0
+
+
 def reproduce(cmd, deck, deck_rel, result):
     """The command line to repeat a run from the top of the repository."""
     out = []
@@ -237,6 +296,9 @@ def cmd_run(args):
     if args.solver == "static":
         os.makedirs(args.results, exist_ok=True)
         return cmd_run_static(args, cases)
+    if args.solver == "quasistatic":
+        os.makedirs(args.results, exist_ok=True)
+        return cmd_run_quasistatic(args, cases)
     runs_path = os.path.join(args.results, "runs.jsonl")
     os.makedirs(args.results, exist_ok=True)
     have = load_runs(runs_path)
@@ -326,7 +388,7 @@ def main():
     sub = ap.add_subparsers(dest="command", required=True)
     for name in ("run", "list"):
         p = sub.add_parser(name)
-        p.add_argument("--preset", choices=["quick", "full"], default="quick")
+        p.add_argument("--preset", choices=["quick", "full", "large"], default="quick")
         p.add_argument("--only", nargs="*", help="conditions key=value (scene, Ld, phi, aL)")
         p.add_argument("--results", default=RESULTS)
     imp = sub.add_parser("import", help="take result lines of another driver")
@@ -337,7 +399,7 @@ def main():
     run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     run.add_argument("--order", choices=["big-first", "small-first"], default="big-first")
     run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
-    run.add_argument("--solver", choices=["dynamic", "static"], default="dynamic",
+    run.add_argument("--solver", choices=["dynamic", "static", "quasistatic"], default="dynamic",
                      help="the decks (dynamic), or the exact quasi-static reference solver "
                           "(benchmarks/static_reference.py: phi = 0 panels and beam, into static.jsonl)")
     imp.add_argument("--scene", help="take only this scene's lines")

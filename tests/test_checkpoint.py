@@ -70,6 +70,16 @@ with tempfile.TemporaryDirectory() as tmp:
         check(p.returncode == 0 and records(f"cont{ranks}.ruptures") == ref,
               f"written on 2 ranks, continued from step 450 on {ranks}: rupture file = unsplit run's")
 
+    # restart N a b on 2 ranks: the two files in turn, the last at step 1000 in ck2.b
+    p = run(2, ("out", "ck2"), ("toggle", "yes"))
+    sizes = [os.path.getsize(f) for f in ("ck2.a", "ck2.b") if os.path.exists(f)]
+    check(p.returncode == 0 and len(sizes) == 2 and min(sizes) > 1000,
+          f"restart 50 a b on 2 ranks: both files written, {sizes} bytes")
+    shutil.copy("ck.ruptures", "tog.ruptures")
+    p = run(1, ("phase", "resume"), ("from", "ck2.b"), ("out", "tog"), ("steps", 1050))
+    check(p.returncode == 0 and records("tog.ruptures") == ref,
+          "continued from the toggled file (step 1000): the records stay the unsplit run's")
+
     p = run(2, ("out", "killed"), ("kill", 470), expect_ok=False)
     before = [r for r in records("killed.ruptures")]
     check(p.returncode != 0 and before == [r for r in ref if r[0] <= 470],
