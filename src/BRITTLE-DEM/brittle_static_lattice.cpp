@@ -61,15 +61,6 @@ BrittleStaticLattice::BrittleStaticLattice(std::vector<Disk> disks, std::vector<
     else
       s.kind = StaticBond::CONTACT;
   }
-  first.assign(n + 1, 0);
-  for (const Link &l : link) first[l.a + 1]++, first[l.b + 1]++;
-  for (int k = 0; k < n; k++) first[k + 1] += first[k];
-  bonds_of.assign(first[n], 0);
-  std::vector<int> fill(first.begin(), first.end() - 1);
-  for (int b = 0; b < nb; b++) {
-    bonds_of[fill[link[b].a]++] = b;
-    bonds_of[fill[link[b].b]++] = b;
-  }
   in_group.assign(n, 0);
   for (int k = 0; k < n; k++) in_group[k] = (disk[k].mask & fix->groupbit) != 0;
   held = imposed;
@@ -134,8 +125,10 @@ BrittleStaticLattice::next_ruptures(std::vector<double> &ratio_unit)
     if (!in_group[k] || sys->dropped_disk(k)) continue;
     mine.clear();
     which.clear();
-    for (int q = first[k]; q < first[k + 1]; q++) {
-      const int b = bonds_of[q];
+    int nmine = 0;
+    const int *around = sys->bonds_of(k, nmine);
+    for (int q = 0; q < nmine; q++) {
+      const int b = around[q];
       const Link &l = link[b];
       if (l.type <= 0) continue;    // dropped from the topology: not a bond of the disk
       BondBrittle::BondResponse r;

@@ -75,7 +75,6 @@ class BrittleStaticLattice {
   BondBrittle *bond;
   FixBrittleBreak *fix;
   std::unique_ptr<BrittleDEM::StaticSystem> sys;
-  std::vector<int> first, bonds_of;    // the links of every disk
   std::vector<double> displacement, forces;
   std::vector<char> in_group;
   std::vector<double> held;    // the imposed displacements at unit load

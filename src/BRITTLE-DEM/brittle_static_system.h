@@ -78,6 +78,12 @@ class StaticSystem {
   const std::vector<double> &solve();
 
   const StaticBond &bond(int b) const { return bonds[b]; }
+  // the bonds of disk k: n of them from the returned pointer
+  const int *bonds_of(int k, int &n) const
+  {
+    n = adjacency_start[k + 1] - adjacency_start[k];
+    return adjacency.data() + adjacency_start[k];
+  }
   int nbonds() const { return (int) bonds.size(); }
   // at the last solve: the bond's normal and tangential measures (n.q, t.q)
   double normal(int b) const;
