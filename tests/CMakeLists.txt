@@ -195,7 +195,7 @@ quasistatic_case(no_displace "ERROR: Brittle/quasistatic: no displace keyword: n
 quasistatic_case(not_a_break_fix "ERROR: Brittle/quasistatic: fix other is not a fix brittle/break")
 quasistatic_case(loaded "ERROR.*Brittle/quasistatic starts from an unloaded lattice, but bond [0-9]+-[0-9]+ has dn = ")
 quasistatic_case(unheld_measure "ERROR: Brittle/quasistatic: measure top x: 8 disks of the group do not have that component displaced")
-quasistatic_case(hinge "ERROR.*Brittle/quasistatic: the stiffness is singular to round-off near atom 5: a part of the lattice can move without deforming it")
+quasistatic_case(hinge "ERROR.*Brittle/quasistatic: the stiffness is singular to round-off, at the y displacement of a disk near atom 5: a part of the lattice can move without deforming it")
 # brittle/result writes valid JSON (issue 13, item 6)
 if(python_found)
   add_test(NAME result_json COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_result_json.py ${LMP})

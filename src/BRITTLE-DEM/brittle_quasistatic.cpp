@@ -431,6 +431,15 @@ void BrittleQuasistatic::command(int narg, char **arg)
     x0[3 * i + 1] = atom->x[i][1];
     x0[3 * i + 2] = state.theta(i);
   }
+  if (lattice && !lattice->system().gauges().empty()) {
+    const int d = lattice->system().gauges().front();
+    error->warning(FLERR,
+                   "Brittle/quasistatic: the imposed displacements leave {} rigid motion(s) of the "
+                   "lattice free; each is held at one disk (e.g. the {} of atom {}), which moves "
+                   "the lattice rigidly and changes no force",
+                   lattice->system().gauges().size(), d % 3 == 0 ? "x" : d % 3 == 1 ? "y" : "rotation",
+                   lattice->disks()[d / 3].tag);
+  }
   std::vector<tagint> tags;
   int ndisks = lattice ? (int) lattice->disks().size() : 0;
   bcast_from_busy_root(&ndisks, 1, MPI_INT, world);
@@ -635,11 +644,13 @@ void BrittleQuasistatic::command(int narg, char **arg)
     utils::logmesg(lmp,
                    "brittle/quasistatic: {} events, {} ruptures; stopped: {}. Peak load {:.10g} "
                    "at lambda {:.10g}; first rupture at load {:.10g} (lambda {:.10g}). {} "
-                   "factorisations ({}), {} column solves, {} solves, {} contact iterations; "
+                   "factorisations ({}), {} column solves, {} solves, {} contact iterations, {} "
+                   "load-free mechanisms held; "
                    "{:.2f} s (factorising {:.2f}, columns {:.2f}, solves {:.2f}, topology {:.2f})\n",
                    events, ruptures, why, results[0], results[1], results[2], results[3],
                    n.factorizations, StaticFactor::name(), n.column_solves, n.solves,
-                   n.contact_iterations, MPI_Wtime() - start, n.seconds_factor, n.seconds_columns,
+                   n.contact_iterations, n.mechanisms, MPI_Wtime() - start, n.seconds_factor,
+                   n.seconds_columns,
                    n.seconds_solve, n.seconds_topology);
   }
 }

@@ -23,6 +23,7 @@ constexpr double HELD = std::numeric_limits<double>::infinity();    // a dof hel
 constexpr double RIGID_TOLERANCE = 1e-10;    // a rigid mode no held unknown moves
 constexpr double UPDATE_PIVOT = 1e-13;       // a pivot of the update this small: singular
 constexpr int MAX_CONTACT_ITERATIONS = 200;
+constexpr int MAX_MECHANISMS = 10000;        // held at one factorisation
 
 // the dof of entry q (0..5) of a bond's rows
 inline int dof_of(const StaticBond &b, int q)
@@ -86,6 +87,7 @@ StaticSystem::StaticSystem(int ndisks_, std::vector<StaticBond> bonds_,
   rigid_full = false;
   topology_dirty = false;
   refactorize();
+  hold_mechanisms = true;    // from now on, mechanisms come from ruptures
 }
 
 StaticSystem::~StaticSystem() = default;
@@ -312,7 +314,8 @@ void StaticSystem::fix_rigid_modes()
     if (members.size() == 1 && !spins) C(2, 2) = 1.0;
     for (int k : members)
       for (int c = 0; c < 3; c++)
-        if (status[3 * k + c] == IMPOSED) C += row(3 * k + c) * row(3 * k + c).transpose();
+        if (status[3 * k + c] == IMPOSED || status[3 * k + c] == MECHANISM)
+          C += row(3 * k + c) * row(3 * k + c).transpose();
     for (int tries = 0; tries < 3; tries++) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
       if (eig.eigenvalues()[0] > RIGID_TOLERANCE) break;
@@ -339,7 +342,9 @@ void StaticSystem::fix_rigid_modes()
    the base: the present stiffness factorised, the update emptied
 ------------------------------------------------------------------------- */
 
-void StaticSystem::refactorize()
+// assemble the present stiffness on the free unknowns and factorise it:
+// -1, or where it broke down (StaticFactor::factorize); b0 the right-hand side
+long StaticSystem::factorize_base(Eigen::VectorXd &b0)
 {
   const int ndof = 3 * ndisks, nb = (int) bonds.size();
   base_status = status;
@@ -355,7 +360,7 @@ void StaticSystem::refactorize()
   const int nrows = (int) dof_of_row.size();
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve((size_t) 21 * nb);
-  Eigen::VectorXd b0 = Eigen::VectorXd::Zero(nrows);
+  b0 = Eigen::VectorXd::Zero(nrows);
   for (int b = 0; b < nb; b++) {
     const double kn = kn_now(b), kt = kt_now(b);
     base_kn[b] = kn;
@@ -383,20 +388,43 @@ void StaticSystem::refactorize()
   entries.shrink_to_fit();
   count.factorizations++;
   const double t0 = now();
-  if (nrows > 0) {
-    const long bad = factor.factorize(A);
-    if (bad >= 0) {
-      const int d = dof_of_row[bad];
+  const long bad = nrows > 0 ? factor.factorize(A) : -1;
+  count.seconds_factor += now() - t0;
+  return bad;
+}
+
+/* ----------------------------------------------------------------------
+   the base: the present stiffness factorised, the update emptied. A
+   mechanism that the pruning and the rigid modes did not remove (a rigid
+   cluster hanging by one bond, a hinge) carries no load: once the growth
+   has begun it is held at the unknown where the factorisation broke down
+   and the matrix factorised again; at the start it is an error.
+------------------------------------------------------------------------- */
+
+void StaticSystem::refactorize()
+{
+  Eigen::VectorXd b0;
+  for (int attempt = 0;; attempt++) {
+    const long bad = factorize_base(b0);
+    if (bad == -1) break;
+    const int d = bad >= 0 ? dof_of_row[bad] : dof_of_mechanism();
+    if (!hold_mechanisms || attempt >= MAX_MECHANISMS) {
       const char *what[3] = {"x displacement", "y displacement", "rotation"};
-      singular(std::string("the stiffness is singular at the ") + what[d % 3] + " of a disk", d / 3);
+      singular(std::string(bad >= 0 ? "the stiffness is singular at the " :
+                                      "the stiffness is singular to round-off, at the ") +
+                   what[d % 3] + " of a disk",
+               d / 3);
     }
-    if (bad == -2) singular("the stiffness is singular to round-off", disk_of_mechanism());
+    status[d] = MECHANISM;
+    count.mechanisms++;
+  }
+  const int nrows = (int) dof_of_row.size();
+  if (nrows > 0) {
     y0 = factor.solve(b0);
     count.factor_nonzeros = factor.factor_nonzeros();
   } else {
     y0.resize(0);
   }
-  count.seconds_factor += now() - t0;
   // the update: empty, with room for as many columns as the memory allows
   columns.clear();
   column_rows.clear();
@@ -651,7 +679,7 @@ std::vector<double> StaticSystem::nodal_forces() const
 }
 
 // the mode a near-singular factor amplifies most: its largest entry
-int StaticSystem::disk_of_mechanism()
+int StaticSystem::dof_of_mechanism()
 {
   const int nrows = (int) dof_of_row.size();
   Eigen::VectorXd r(nrows);
@@ -659,7 +687,7 @@ int StaticSystem::disk_of_mechanism()
   const Eigen::VectorXd x = factor.solve(r);
   Eigen::Index top = 0;
   x.cwiseAbs().maxCoeff(&top);
-  return nrows ? dof_of_row[top] / 3 : -1;
+  return nrows ? dof_of_row[top] : 0;
 }
 
 void StaticSystem::singular(const std::string &why, int disk)

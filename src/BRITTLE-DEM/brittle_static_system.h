@@ -22,8 +22,10 @@
    of the lattice whose imposed displacements leave it free to move
    rigidly (a fragment, or one half of a body cut through) is held in the
    free rigid modes at one disk each ("gauges"), which moves it rigidly
-   and changes no force. What remains singular raises StaticSingular,
-   naming a disk of the mechanism.
+   and changes no force. A mechanism that these miss (a rigid cluster
+   hanging by one bond) carries no load either: after the start it is held
+   at the unknown where the factorisation breaks down; at the start it
+   raises StaticSingular, naming a disk of it.
 
    Pure C++ and Eigen, no LAMMPS types.
 ------------------------------------------------------------------------- */
@@ -103,6 +105,7 @@ class StaticSystem {
 
   struct Counters {
     long factorizations = 0, column_solves = 0, solves = 0, contact_iterations = 0;
+    long mechanisms = 0;    // unknowns held against mechanisms found by the factorisation
     int columns = 0;    // rank of the present update
     double factor_nonzeros = 0.0;
     double seconds_factor = 0.0, seconds_columns = 0.0, seconds_solve = 0.0, seconds_topology = 0.0;
@@ -110,7 +113,9 @@ class StaticSystem {
   const Counters &counters() const { return count; }
 
  private:
-  enum DofStatus : char { FREE, IMPOSED, DROPPED, GAUGED };
+  // GAUGED: held against a rigid motion of its piece; MECHANISM: held
+  // against a mechanism the factorisation found
+  enum DofStatus : char { FREE, IMPOSED, DROPPED, GAUGED, MECHANISM };
   struct Column {
     int bond;      // -1 for a dof column
     int which;     // 0: the bond's row n, 1: its row t, 2: a held dof
@@ -129,6 +134,7 @@ class StaticSystem {
   std::vector<char> bond_dropped;    // per bond: removed with a dropped disk
   std::vector<int> adjacency_start, adjacency;    // the bonds of every disk
   bool topology_dirty = true;
+  bool hold_mechanisms = false;    // hold the mechanisms a factorisation finds (not at the start)
   // the stiff-bond graph, kept as bonds change
   std::vector<double> snap_kn, snap_kt;    // per bond: the stiffness counted below
   std::vector<int> degree, ktcount;        // per disk: stiff bonds, bonds with kt
@@ -167,6 +173,7 @@ class StaticSystem {
   void update_rigid_modes();
   void fix_rigid_modes();
   void refactorize();
+  long factorize_base(Eigen::VectorXd &b0);
   void sync();
   void add_columns(const std::vector<Column> &added);
   void remove_column(int c);
@@ -175,7 +182,7 @@ class StaticSystem {
                       double &imposed_part) const;
   void displacements();
   bool settle_contacts();
-  int disk_of_mechanism();
+  int dof_of_mechanism();
   [[noreturn]] void singular(const std::string &why, int disk);
 };
 
