@@ -296,6 +296,43 @@ def quasistatic_section(qs, every, static, results, rel):
     return L
 
 
+def lattice_factor_section(qs):
+    """The quasi-static cases with and without fix brittle/break's lattice
+    factor, side by side, against LEFM (the beam: its first rupture)."""
+    by_key = {r["key"]: r for r in qs}
+    pairs = []
+    for r in qs:
+        factor = r.get("lattice_factor")
+        if factor in (None, "none"):
+            continue
+        plain = by_key.get(r["key"].replace(f"-lattice_factor{factor}", ""))
+        if plain:
+            pairs.append((plain, r, factor))
+    if not pairs:
+        return []
+    def err(r):
+        if r["scene"] == "beam":
+            return r["ratio_first"] - 1.0
+        return r["error"]
+    L = ["", "## Lattice factor", "",
+         "The quasi-static cases with fix brittle/break's `lattice_factor` (K_tt / alpha >= K_IC, "
+         "alpha(nu) from the boundary-layer problem: `benchmarks/lattice_factor.py`, "
+         "`src/BRITTLE-DEM/brittle_lattice_factor.h`) beside the paper's criterion, against LEFM "
+         "(the beam: its first rupture P/P_ref; `sweep.py run --solver quasistatic "
+         "--lattice-factor auto`). With one bond type the factor scales every critical load by alpha "
+         "and leaves the rupture sequence as it is.", "",
+         "| case | LEFM | paper's criterion | error | with the factor | error |", "|---|---|---|---|---|---|"]
+    for plain, withf, factor in sorted(pairs, key=lambda p: (p[0]["scene"], p[0].get("phi") or 0,
+                                                               p[0]["Ld"], p[0].get("aL") or 0)):
+        beam = plain["scene"] == "beam"
+        v0 = plain["ratio_first"] if beam else plain["value"]
+        v1 = withf["ratio_first"] if beam else withf["value"]
+        ref = 1.0 if beam else plain["reference"]
+        L.append(f"| {plain['case']} | {ref:.4f} | {v0:.4f} | {100 * err(plain):+.2f}% | {v1:.4f} | "
+                 f"{100 * err(withf):+.2f}% |")
+    return L
+
+
 def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
     rel = lambda p: os.path.relpath(p, os.path.dirname(out))    # noqa: E731
     L = ["# BRITTLE-DEM benchmark report: accuracy and its cost", "",
@@ -386,7 +423,9 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
         L += ["", "Raw lines: "
               f"[`{os.path.relpath(results, ROOT)}/static.jsonl`]({rel(os.path.join(results, 'static.jsonl'))})."]
     if qs:
-        L += quasistatic_section(qs, every, static, results, rel)
+        plain = [r for r in qs if r.get("lattice_factor") in (None, "none")]
+        L += quasistatic_section(plain, every, static, results, rel)
+        L += lattice_factor_section(qs)
     L += ["", "Raw runs, with the command line of each: "
           f"[`{os.path.relpath(results, ROOT)}/runs.jsonl`]({rel(os.path.join(results, 'runs.jsonl'))}).", ""]
     with open(out, "w") as f:

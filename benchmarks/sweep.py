@@ -13,6 +13,7 @@ already in the results file are skipped, so an interrupted sweep resumes.
     /usr/bin/python3 benchmarks/sweep.py run --preset full --ranks 2 --jobs 1 --only Ld=88
     /usr/bin/python3 benchmarks/sweep.py run --preset full --solver quasistatic   # brittle/quasistatic, minutes
     /usr/bin/python3 benchmarks/sweep.py run --preset large --solver quasistatic  # L/d 176 and 352
+    /usr/bin/python3 benchmarks/sweep.py run --preset full --solver quasistatic --lattice-factor auto
     /usr/bin/python3 benchmarks/sweep.py list --preset full
     /usr/bin/python3 benchmarks/sweep.py import benchmarks/results/mixed_mode.runs.jsonl
     /usr/bin/python3 benchmarks/report.py                            # REPORT.md from the results
@@ -291,8 +292,17 @@ class Progress:
                   f"{elapsed / 60:.1f} min, ETA {eta / 60:.1f} min", flush=True)
 
 
+def with_factor(cases, factor):
+    """the cases with fix brittle/break's lattice_factor (a separate key)"""
+    if factor in (None, "none"):
+        return cases
+    for c in cases:
+        c.params["lattice_factor"] = factor
+    return cases
+
+
 def cmd_run(args):
-    cases = select(preset(args.preset), args.only)
+    cases = with_factor(select(preset(args.preset), args.only), args.lattice_factor)
     if args.solver == "static":
         os.makedirs(args.results, exist_ok=True)
         return cmd_run_static(args, cases)
@@ -399,6 +409,9 @@ def main():
     run.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     run.add_argument("--order", choices=["big-first", "small-first"], default="big-first")
     run.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    run.add_argument("--lattice-factor", default=None,
+                     help="fix brittle/break lattice_factor for every case (auto or a value; "
+                          "default none, the paper's criterion); the cases get their own keys")
     run.add_argument("--solver", choices=["dynamic", "static", "quasistatic"], default="dynamic",
                      help="the decks (dynamic), or the exact quasi-static reference solver "
                           "(benchmarks/static_reference.py: phi = 0 panels and beam, into static.jsonl)")

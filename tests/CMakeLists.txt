@@ -141,6 +141,7 @@ bad_input(break_needs_kic "-var;fixbreak;fix b all brittle/break 1" "ERROR: Ille
 bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "ERROR: Fix brittle/break: kic = -1 must be finite and > 0")
 bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "ERROR: Fix brittle/break: rule must be all or worst, got some")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
+bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
 # lattices the criterion cannot serve are named at setup (issue 13, item 11)
 function(degenerate_case scene regex)

@@ -42,7 +42,7 @@ void pulled_lattice(LammpsSession &s, int nfix)
   s.cmd(lattice_deck(LatticeSpec()));
   s.cmd("run 0\nchange_box all x scale " + number(1 + eps) + " remap");
   for (int f = 0; f < nfix; f++)
-    s.cmd("fix break" + std::to_string(f) + " all brittle/break 1 kic " + kic);
+    s.cmd("fix break" + std::to_string(f) + " all brittle/break 1 kic " + kic + " lattice_factor none");
   s.cmd("compute E all brittle/energy\nfix nve all nve/sphere disc\nfix 2d all enforce2d\n"
         "thermo_style custom step c_E[5]\ntimestep 0.0005\nrun 2");
 }

@@ -3,6 +3,7 @@
 #include "lammps_session.h"
 
 #include "atom.h"
+#include "brittle_lattice_factor.h"
 #include "brittle_state.h"
 #include "domain.h"
 #include "fix.h"
@@ -15,6 +16,7 @@
 #include <string>
 
 using namespace LAMMPS_NS;
+using BrittleDEM::lattice_factor;
 
 namespace {
 constexpr double PI = 3.14159265358979323846;
@@ -61,7 +63,7 @@ TEST(FixBrittleBreak, KttOfAHomogeneousStrainIsTheContinuumValue)
   for (double phi : {0.0, PI / 6})
     for (auto e : {std::pair<double, double>{eps, 0}, {0, eps}, {eps, -0.5 * eps}, {0.3 * eps, eps}}) {
       LammpsSession s;
-      strained_lattice(s, phi, e.first, e.second, "fix break all brittle/break 1 kic 1.0e9");
+      strained_lattice(s, phi, e.first, e.second, "fix break all brittle/break 1 kic 1.0e9 lattice_factor none");
       s.cmd("variable kmax equal f_break[4]*1.0e9\nrun 0");
       const double expect = sigma1(e.first, e.second, E, nu) * std::sqrt(PI / 2);
       const double kmax = s.equal_variable("kmax");
@@ -89,7 +91,7 @@ TEST(FixBrittleBreak, UniaxialTensionBreaksEveryBondAlongTheLoad)
       LammpsSession s;
       strained_lattice(s, 0.0, eps, 0.0,
                        "fix break all brittle/break 1 kic " + number(K * margin) +
-                           " rule " + rule);
+                           " lattice_factor none rule " + rule);
       s.cmd("run 1");
       const double broken = fix_value(s, 2), last = fix_value(s, 3);
       const double natoms = s.lmp->atom->natoms;
@@ -110,6 +112,36 @@ TEST(FixBrittleBreak, UniaxialTensionBreaksEveryBondAlongTheLoad)
             EXPECT_NEAR(atom->x[j][1], atom->x[i][1], 1e-9) << "a broken bond not along x";
           }
     }
+}
+
+// lattice_factor: the criterion is K_tt / alpha >= K_IC. Under uniaxial
+// tension K_tt = 0.95 K_IC breaks nothing, and breaks the bonds along the
+// load with alpha = 0.9 (0.95 / 0.9 > 1); auto takes the table's alpha of
+// the bond type's nu, which the ratio output shows
+TEST(FixBrittleBreak, LatticeFactorDividesKtt)
+{
+  const double E = 1.0e4, nu = 1.0 / 7.0, eps = 1e-4;
+  const double Ktt = sigma1(eps, 0, E, nu) * std::sqrt(PI / 2);
+  const std::string kic = number(Ktt / 0.95);
+  double broken[2], ratio[3];
+  const char *factors[3] = {"none", "0.9", "auto"};
+  for (int f = 0; f < 3; f++) {
+    LammpsSession s;
+    strained_lattice(s, 0.0, eps, 0.0,
+                     std::string("fix break all brittle/break 1 kic ") + kic + " lattice_factor " + factors[f]);
+    s.cmd("run 0");
+    ratio[f] = fix_value(s, 4);
+    s.cmd("run 1");
+    if (f < 2) broken[f] = fix_value(s, 2);
+  }
+  std::printf("K_tt = 0.95 K_IC: largest ratio %.12f (none), %.12f (alpha 0.9), %.12f (auto, alpha "
+              "%.6f at nu 1/7); broken %g and %g\n",
+              ratio[0], ratio[1], ratio[2], lattice_factor(nu), broken[0], broken[1]);
+  EXPECT_NEAR(ratio[0], 0.95, 1e-5);    // the strained lattice's K_tt: the continuum's to 1e-5
+  EXPECT_NEAR(ratio[1], ratio[0] / 0.9, 1e-12);
+  EXPECT_NEAR(ratio[2], ratio[0] / lattice_factor(nu), 1e-12);
+  EXPECT_EQ(broken[0], 0.0);
+  EXPECT_GT(broken[1], 0.0);
 }
 
 TEST(FixBrittleBreak, BrokenBondIsACompressionOnlyContact)
@@ -150,7 +182,7 @@ TEST(FixBrittleBreak, BrokenBondsSurviveDataFilesAndRestarts)
 {
   const double E = 1.0e4, nu = 1.0 / 7.0, eps = 1e-4;
   const double K = 0.999 * sigma1(eps, 0, E, nu) * std::sqrt(PI / 2);
-  const std::string fix = "fix break all brittle/break 1 kic " + number(K);
+  const std::string fix = "fix break all brittle/break 1 kic " + number(K) + " lattice_factor none";
   LammpsSession s;
   strained_lattice(s, 0.0, eps, 0.0, fix);
   s.cmd("run 1");

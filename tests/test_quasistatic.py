@@ -95,6 +95,18 @@ with tempfile.TemporaryDirectory() as tmp:
         got = json.loads(open(res).read().splitlines()[-1])["value"]
         check(abs(got / want - 1) < 1e-3, f"panel {kind} 4/22 L/d {Ld}: {got:.5f} against MODEL.md 6's {want}")
 
+    # lattice_factor alpha: every critical load factor scales by alpha, the sequence stays
+    lines = {}
+    for factor in ("none", "0.9"):
+        res, rup = os.path.join(tmp, f"lf{factor}.json"), os.path.join(tmp, f"lf{factor}.rup")
+        run(panel_deck, [("scene", "mt"), ("Ld", 11), ("solver", "quasistatic"), ("result", res),
+                         ("ruptures", rup), ("lattice_factor", factor)])
+        pairs = [tuple(line.split()[1:3]) for line in open(rup) if not line.startswith("#")]
+        lines[factor] = (json.loads(open(res).read().splitlines()[-1]), pairs)
+    (a, ra), (b, rb) = lines["none"], lines["0.9"]
+    check(abs(b["value"] / a["value"] - 0.9) < 1e-6 and ra == rb and len(ra) > 5,
+          f"lattice_factor 0.9: Sigma_max {b['value']} = 0.9 x {a['value']}, the same {len(ra)} ruptures")
+
     # the beam: the deck's growth against the Python solver's
     s, lat, crit, reaction, tip, info = sr.beam(22)
     py = sr.bs.grow(s, sr.bs.Criterion(1.0, 1.0, sr.E, sr.NU), crit, RUPTURES, reaction=reaction)

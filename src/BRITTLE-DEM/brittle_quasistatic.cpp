@@ -407,6 +407,108 @@ void BrittleQuasistatic::set_variable(const std::string &name, double value)
   input->one(fmt::format("variable {} internal {:.17g}", name, value));
 }
 
+/* ----------------------------------------------------------------------
+   the measured load: the force the group's imposed displacement applies
+   along the component, positive where it pushes the way the group moves
+   (the mean imposed value's sign); every disk of the group must have that
+   component imposed
+------------------------------------------------------------------------- */
+
+BrittleQuasistatic::Measure BrittleQuasistatic::measure_of(const BrittleStaticLattice *lattice)
+{
+  Measure m{group->bitmask[measure_group], measure_component, 1.0, 0.0};
+  int unheld = 0;
+  if (lattice) {
+    double sum = 0.0;
+    int count = 0;
+    for (size_t k = 0; k < lattice->disks().size(); k++) {
+      if (!(lattice->disks()[k].mask & m.bits)) continue;
+      const double v = lattice->imposed()[3 * k + m.component];
+      if (std::isnan(v)) unheld++;
+      else sum += v, count++;
+    }
+    m.displacement = count ? sum / count : 0.0;
+    m.sense = m.displacement < 0.0 ? -1.0 : 1.0;
+  }
+  MPI_Bcast(&unheld, 1, MPI_INT, 0, world);
+  if (unheld)
+    error->all(FLERR, "Brittle/quasistatic: measure {} {}: {} disks of the group do not have that "
+                      "component displaced", group->names[measure_group], "xy"[measure_component],
+               unheld);
+  return m;
+}
+
+FILE *BrittleQuasistatic::open_series(const Measure &m)
+{
+  if (comm->me != 0 || series_file.empty()) return nullptr;
+  FILE *series = fopen(series_file.c_str(), "w");
+  if (!series) error->one(FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
+  fmt::print(series, "# brittle/quasistatic, one line per event: step ruptures lambda load "
+                     "displacement fraction\n"
+                     "# load: the force the displacement of group {} applies along {}, "
+                     "displacement: its mean imposed {} times lambda, fraction: load / peak\n",
+             group->names[measure_group], "xy"[m.component], "xy"[m.component]);
+  return series;
+}
+
+BrittleQuasistatic::Status BrittleQuasistatic::next_event(BrittleStaticLattice &lattice,
+                                                          const Measure &m, FILE *series, Tally &t,
+                                                          std::vector<double> &packed, double &lambda,
+                                                          std::string &reason)
+{
+  const std::vector<BrittleStaticLattice::Critical> next = lattice.next_ruptures();
+  const double unit_load = m.sense * lattice.reaction(m.bits, m.component);
+  if (t.events == 0) t.first_unit_load = unit_load;
+  if (next.empty()) {
+    reason = "no pair is in tension (the body has separated, or nothing loads it)";
+    return STOP;
+  }
+  if (t.events > 0 && std::fabs(unit_load) <= SEPARATED * std::fabs(t.first_unit_load)) {
+    reason = "the body has separated (the measured group carries no load)";
+    return STOP;
+  }
+  lambda = next.front().lambda;
+  const double load = lambda * unit_load;
+  if (t.events == 0) t.first = load, t.lambda_first = lambda;
+  if (load > t.peak) t.peak = load, t.lambda_peak = lambda;
+  t.last = load;
+  t.lambda_last = lambda;
+  const std::vector<double> &u = lattice.u();
+  bool reached = false;
+  for (const auto &c : next) {
+    const auto &l = lattice.links()[c.bond];
+    const auto &da = lattice.disks()[l.a], &db = lattice.disks()[l.b];
+    const double xm = 0.5 * (da.x + db.x + lambda * (u[3 * l.a] + u[3 * l.b]));
+    const double ym = 0.5 * (da.y + db.y + lambda * (u[3 * l.a + 1] + u[3 * l.b + 1]));
+    const double K = lambda * c.K1;
+    packed.insert(packed.end(),
+                  {(double) da.tag, (double) db.tag, K / fix->toughness(l.type), K, xm, ym,
+                   (double) lattice.disks()[c.disk].tag, (double) lattice.disks()[c.other].tag,
+                   lambda * lambda * lattice.released_unit(c.bond)});
+    reached |= stop_reach[2] > 0.0 &&
+        std::hypot(0.5 * (da.x + db.x) - stop_reach[0], 0.5 * (da.y + db.y) - stop_reach[1]) >
+            stop_reach[2];
+  }
+  for (const auto &c : next) lattice.break_bond(c.bond);
+  t.ruptures += (bigint) next.size();
+  if (series)
+    fmt::print(series, "{} {} {:.12g} {:.12g} {:.12g} {:.12g}\n", update->ntimestep + 1, t.ruptures,
+               lambda, load, lambda * m.displacement, t.peak > 0.0 ? load / t.peak : 0.0);
+  if (stop_ruptures > 0 && t.ruptures >= stop_ruptures) {
+    reason = "stop ruptures";
+    return LAST;
+  }
+  if (stop_drop > 0.0 && load < stop_drop * t.peak) {
+    reason = fmt::format("stop drop (the load fell below {} of its peak)", stop_drop);
+    return LAST;
+  }
+  if (reached) {
+    reason = "stop reach (a rupture beyond the given distance)";
+    return LAST;
+  }
+  return GO_ON;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BrittleQuasistatic::command(int narg, char **arg)
@@ -452,14 +554,14 @@ void BrittleQuasistatic::command(int narg, char **arg)
     index_of[i] = (int) (std::lower_bound(tags.begin(), tags.end(), atom->tag[i]) - tags.begin());
 
   // place every owned disk at lambda times the broadcast unit-load field
-  std::vector<double> field(3 * (size_t) ndisks), ratio_unit;
+  std::vector<double> field(3 * (size_t) ndisks);
   auto place = [&](double lambda, bool ratios) {
     if (lattice) std::copy(lattice->u().begin(), lattice->u().end(), field.begin());
     MPI_Bcast(field.data(), 3 * ndisks, MPI_DOUBLE, 0, world);
     MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
     std::vector<double> ratio(ndisks, 0.0);
     if (ratios) {
-      if (lattice) ratio = ratio_unit;
+      if (lattice) ratio = lattice->ratios();
       MPI_Bcast(ratio.data(), ndisks, MPI_DOUBLE, 0, world);
     }
     state.bind(lmp);
@@ -472,147 +574,68 @@ void BrittleQuasistatic::command(int narg, char **arg)
     }
   };
 
-  FILE *series = nullptr;
-  if (comm->me == 0 && !series_file.empty()) {
-    series = fopen(series_file.c_str(), "w");
-    if (!series) error->one(FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
-    fmt::print(series, "# brittle/quasistatic, one line per event: step ruptures lambda load "
-                       "displacement fraction\n"
-                       "# load: the force the displacement of group {} applies along {}, "
-                       "displacement: its mean imposed {} times lambda, fraction: load / peak\n",
-               group->names[measure_group], "xy"[measure_component], "xy"[measure_component]);
-  }
-  // the measured displacement: the mean imposed value over the measured group;
-  // the load is the force along it, positive where it pushes the way it moves
-  double measure_value = 0.0;
-  if (lattice) {
-    double sum = 0.0;
-    int count = 0;
-    for (size_t k = 0; k < lattice->disks().size(); k++)
-      if (lattice->disks()[k].mask & group->bitmask[measure_group]) {
-        const double v = lattice->imposed()[3 * k + measure_component];
-        if (!std::isnan(v)) sum += v, count++;
-      }
-    measure_value = count ? sum / count : 0.0;
-  }
-  const double sense = measure_value < 0.0 ? -1.0 : 1.0;
-  // every disk of the measured group must have that component imposed
-  int unheld = 0;
-  if (lattice)
-    for (size_t k = 0; k < lattice->disks().size(); k++)
-      unheld += (lattice->disks()[k].mask & group->bitmask[measure_group]) &&
-          std::isnan(lattice->imposed()[3 * k + measure_component]);
-  MPI_Bcast(&unheld, 1, MPI_INT, 0, world);
-  if (unheld)
-    error->all(FLERR, "Brittle/quasistatic: measure {} {}: {} disks of the group do not have that "
-                      "component displaced", group->names[measure_group], "xy"[measure_component],
-               unheld);
-
-  bigint events = 0, ruptures = 0;
-  double peak = -INFINITY, lambda_peak = 0.0, first = 0.0, lambda_first = 0.0, last = 0.0,
-         lambda_last = 0.0, first_unit_load = 0.0, first_x = 0.0, first_y = 0.0;
+  const Measure m = measure_of(lattice.get());
+  FILE *series = open_series(m);
+  Tally t;
   std::string reason = "stop ruptures";
-  const int measure_bits = group->bitmask[measure_group];
   while (true) {
-    // rank 0: the next event; 0: go on, 1: stop after it, 2: stop, 3: error
-    int status = 0;
+    int status = GO_ON;
     std::string message;
     std::vector<double> packed;
     double lambda = 0.0;
     if (comm->me == 0) {
       try {
-        const std::vector<BrittleStaticLattice::Critical> next = lattice->next_ruptures(ratio_unit);
-        const double unit_load = sense * lattice->reaction(measure_bits, measure_component);
-        if (events == 0) first_unit_load = unit_load;
-        if (next.empty()) {
-          status = 2;
-          reason = "no pair is in tension (the body has separated, or nothing loads it)";
-        } else if (events > 0 && std::fabs(unit_load) <= SEPARATED * std::fabs(first_unit_load)) {
-          status = 2;
-          reason = "the body has separated (the measured group carries no load)";
-        } else {
-          lambda = next.front().lambda;
-          const double load = lambda * unit_load;
-          if (events == 0) first = load, lambda_first = lambda;
-          if (load > peak) peak = load, lambda_peak = lambda;
-          last = load;
-          lambda_last = lambda;
-          const std::vector<double> &u = lattice->u();
-          bool reached = false;
-          for (const auto &c : next) {
-            const auto &l = lattice->links()[c.bond];
-            const auto &da = lattice->disks()[l.a], &db = lattice->disks()[l.b];
-            const double xm = 0.5 * (da.x + db.x + lambda * (u[3 * l.a] + u[3 * l.b]));
-            const double ym = 0.5 * (da.y + db.y + lambda * (u[3 * l.a + 1] + u[3 * l.b + 1]));
-            const double K = lambda * c.K1;
-            packed.insert(packed.end(),
-                          {(double) da.tag, (double) db.tag, K / fix->toughness(l.type), K, xm, ym,
-                           (double) lattice->disks()[c.disk].tag,
-                           (double) lattice->disks()[c.other].tag,
-                           lambda * lambda * lattice->released_unit(c.bond)});
-            reached |= stop_reach[2] > 0.0 &&
-                std::hypot(0.5 * (da.x + db.x) - stop_reach[0], 0.5 * (da.y + db.y) - stop_reach[1]) >
-                    stop_reach[2];
-          }
-          for (const auto &c : next) lattice->break_bond(c.bond);
-          ruptures += (bigint) next.size();
-          if (series)
-            fmt::print(series, "{} {} {:.12g} {:.12g} {:.12g} {:.12g}\n", update->ntimestep + 1, ruptures, lambda,
-                       load, lambda * measure_value, peak > 0.0 ? load / peak : 0.0);
-          if (stop_ruptures > 0 && ruptures >= stop_ruptures) status = 1, reason = "stop ruptures";
-          else if (stop_drop > 0.0 && load < stop_drop * peak)
-            status = 1, reason = fmt::format("stop drop (the load fell below {} of its peak)", stop_drop);
-          else if (reached)
-            status = 1, reason = "stop reach (a rupture beyond the given distance)";
-        }
+        status = next_event(*lattice, m, series, t, packed, lambda, reason);
       } catch (const StaticSingular &e) {
-        status = 3;
+        status = FAILED;
         message = fmt::format("{} near atom {}: a part of the lattice can move without deforming "
                               "it", e.what(), e.disk >= 0 ? lattice->disks()[e.disk].tag : 0);
       } catch (const std::exception &e) {
-        status = 3;
+        status = FAILED;
         message = e.what();
       }
     }
     bcast_from_busy_root(&status, 1, MPI_INT, world);
-    if (status == 3) {
+    if (status == FAILED) {
       const std::string text = broadcast(message, world);
-      error->all(FLERR, "Brittle/quasistatic: at event {}: {}", events + 1, text);
+      error->all(FLERR, "Brittle/quasistatic: at event {}: {}", t.events + 1, text);
     }
-    if (status == 2) break;
+    if (status == STOP) break;
+    // every rank: the event's ruptures through the fix (flags, records, counters)
     int npacked = (int) packed.size();
     MPI_Bcast(&npacked, 1, MPI_INT, 0, world);
     packed.resize(npacked);
     MPI_Bcast(packed.data(), npacked, MPI_DOUBLE, 0, world);
     MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
-    if (events == 0 && npacked >= PACK) first_x = packed[4], first_y = packed[5];
+    if (t.events == 0 && npacked >= PACK) t.first_x = packed[4], t.first_y = packed[5];
     std::vector<FixBrittleBreak::Rupture> breaks;
     for (int q = 0; q < npacked; q += PACK) {
       const double *v = &packed[q];
       breaks.push_back({(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6],
                         (tagint) v[7], v[8]});
     }
-    events++;
+    t.events++;
     update->ntimestep++;
     fix->break_bonds(breaks);
-    const bool stopping = status == 1;
-    if (dump_every > 0 && (events % dump_every == 0 || stopping)) {
+    const bool last = status == LAST;
+    if (dump_every > 0 && (t.events % dump_every == 0 || last)) {
       place(lambda, true);
       output->write_dump(update->ntimestep);
     }
-    if (comm->me == 0 && print_every > 0 && (events % print_every == 0 || events == 1))
+    if (comm->me == 0 && print_every > 0 && (t.events % print_every == 0 || t.events == 1))
       utils::logmesg(lmp,
                      "brittle/quasistatic: event {}: {} ruptures, lambda {:.8g}, load {:.8g} "
                      "(peak {:.8g}), {:.1f} s\n",
-                     events, ruptures, lambda, last, peak, MPI_Wtime() - start);
-    if (stopping) break;
+                     t.events, t.ruptures, lambda, t.last, t.peak, MPI_Wtime() - start);
+    if (last) break;
   }
   if (series) fclose(series);
 
   // the configuration left in the atoms
-  double results[7] = {peak, lambda_peak, first, lambda_first, last, lambda_last, (double) ruptures};
-  MPI_Bcast(results, 7, MPI_DOUBLE, 0, world);
-  ruptures = (bigint) results[6];
+  double results[9] = {t.peak, t.lambda_peak, t.first, t.lambda_first, t.last, t.lambda_last,
+                        (double) t.ruptures, t.first_x, t.first_y};
+  MPI_Bcast(results, 9, MPI_DOUBLE, 0, world);
+  const bigint ruptures = (bigint) results[6], events = t.events;
   if (leave_loaded && events > 0) {
     place(results[5], false);
     for (int i = 0; i < nlocal; i++) {
@@ -636,8 +659,8 @@ void BrittleQuasistatic::command(int narg, char **arg)
   set_variable(prefix + "_lambda_last", results[5]);
   set_variable(prefix + "_ruptures", (double) ruptures);
   set_variable(prefix + "_events", (double) events);
-  set_variable(prefix + "_first_x", first_x);
-  set_variable(prefix + "_first_y", first_y);
+  set_variable(prefix + "_first_x", results[7]);
+  set_variable(prefix + "_first_y", results[8]);
   const std::string why = broadcast(reason, world);
   if (comm->me == 0) {
     const auto &n = lattice->system().counters();

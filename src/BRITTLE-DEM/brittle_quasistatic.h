@@ -49,7 +49,27 @@ class BrittleQuasistatic : public Command {
   class FixBrittleBreak *fix = nullptr;
   class BondBrittle *bond = nullptr;
 
+  // the measured load: a group's disks, a component, the sense of its imposed
+  // displacement and its mean value
+  struct Measure {
+    int bits, component;
+    double sense, displacement;
+  };
+  // what the events have given (on rank 0)
+  struct Tally {
+    bigint events = 0, ruptures = 0;
+    double peak = -1.0e300, lambda_peak = 0.0, first = 0.0, lambda_first = 0.0, last = 0.0,
+           lambda_last = 0.0, first_unit_load = 0.0, first_x = 0.0, first_y = 0.0;
+  };
+  enum Status { GO_ON, LAST, STOP, FAILED };
+
   void parse(int, char **);
+  Measure measure_of(const BrittleStaticLattice *lattice);
+  // rank 0: solve, find the next ruptures, break them in the lattice, write
+  // the series line; packed: the ruptures (FixBrittleBreak::Rupture fields)
+  Status next_event(BrittleStaticLattice &lattice, const Measure &m, FILE *series, Tally &t,
+                    std::vector<double> &packed, double &lambda, std::string &reason);
+  FILE *open_series(const Measure &m);
   // per owned atom, the imposed (x, y, theta) at unit load, NaN where free
   std::vector<double> imposed_here();
   std::unique_ptr<BrittleStaticLattice> gather();

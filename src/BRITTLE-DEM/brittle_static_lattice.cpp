@@ -110,8 +110,7 @@ double BrittleStaticLattice::reaction(int bits, int c) const
    selection and stress of the shared headers
 ------------------------------------------------------------------------- */
 
-std::vector<BrittleStaticLattice::Critical>
-BrittleStaticLattice::next_ruptures(std::vector<double> &ratio_unit)
+std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures()
 {
   displacement = sys->solve();
   forces = sys->nodal_forces();

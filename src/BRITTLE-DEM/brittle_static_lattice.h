@@ -53,9 +53,10 @@ class BrittleStaticLattice {
                        BrittleDEM::StaticSystem::Options options);
 
   // solve at unit load and find what breaks next under the fix's rule
-  // (empty: no pair is in tension); ratio_unit: per disk, the largest
-  // K_tt / K_IC of its pairs at unit load
-  std::vector<Critical> next_ruptures(std::vector<double> &ratio_unit);
+  // (empty: no pair is in tension)
+  std::vector<Critical> next_ruptures();
+  // per disk, the largest K_tt / (alpha K_IC) of its pairs at unit load, at the last solve
+  const std::vector<double> &ratios() const { return ratio_unit; }
   void break_bond(int b);    // with a contact if the fix keeps contacts
 
   const std::vector<double> &u() const { return displacement; }
@@ -75,7 +76,7 @@ class BrittleStaticLattice {
   BondBrittle *bond;
   FixBrittleBreak *fix;
   std::unique_ptr<BrittleDEM::StaticSystem> sys;
-  std::vector<double> displacement, forces;
+  std::vector<double> displacement, forces, ratio_unit;
   std::vector<char> in_group;
   std::vector<double> held;    // the imposed displacements at unit load
   double k_scale = 0.0;        // the largest K_tt at unit load of the first solve

@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "bond_brittle.h"
 #include "brittle_disk_pairs.h"
+#include "brittle_lattice_factor.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
 #include "comm.h"
@@ -34,12 +35,12 @@ BondSample sample(const BondBrittle::DiskBond &b)
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   fix ID group brittle/break N kic K [kic/type T K] [rule all|worst]
+   fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
        [contact yes|no] [pairs intact|any] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), kic(nullptr), rule(ALL), contact(1), intact_pairs_only(1),
+    Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), intact_pairs_only(1),
     file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
     peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
 {
@@ -52,7 +53,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   const int ntypes = atom->nbondtypes;
   if (ntypes < 1) error->all(FLERR, "Fix brittle/break: the system has no bond types");
   memory->create(kic, ntypes + 1, "brittle/break:kic");
-  for (int t = 0; t <= ntypes; t++) kic[t] = -1.0;
+  memory->create(kic_eff, ntypes + 1, "brittle/break:kic_eff");
+  for (int t = 0; t <= ntypes; t++) kic[t] = kic_eff[t] = -1.0;
 
   const char *file = nullptr;
   int iarg = 4;
@@ -77,6 +79,17 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
       for (int t = lo; t <= hi; t++) kic[t] = v;
       iarg += 3;
+    } else if (key == "lattice_factor") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "none") == 0) factor_value = 1.0;
+      else if (strcmp(arg[iarg + 1], "auto") == 0) factor_value = 0.0;
+      else {
+        factor_value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(factor_value > 0.0 && factor_value <= 2.0))
+          error->all(FLERR, "Fix brittle/break: lattice_factor {} must be none, auto or a value in "
+                            "(0, 2]", arg[iarg + 1]);
+      }
+      iarg += 2;
     } else if (key == "rule") {
       need(1);
       if (strcmp(arg[iarg + 1], "all") == 0) rule = ALL;
@@ -134,6 +147,7 @@ FixBrittleBreak::~FixBrittleBreak()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(kic);
+  memory->destroy(kic_eff);
   memory->destroy(peratom);
   if (record) fclose(record);
 }
@@ -148,6 +162,11 @@ void FixBrittleBreak::init()
   bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples();    // the criterion reads the bonds of the last force computation
+  // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    const double alpha = factor_value > 0.0 ? factor_value : lattice_factor(bond->poisson_ratio(t));
+    kic_eff[t] = alpha * kic[t];
+  }
   if (!record_path.empty() && !record && comm->me == 0) open_record();
 }
 
@@ -362,7 +381,7 @@ void FixBrittleBreak::check(bool allow_break)
       if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
         constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
                                    bond->poisson_ratio(c.type));
-        inv_kic = 1.0 / kic[c.type];
+        inv_kic = 1.0 / kic_eff[c.type];
         cached_type = c.type;
         cached_h = c.h;
         cached_disk = k;

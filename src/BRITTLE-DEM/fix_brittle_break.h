@@ -53,7 +53,9 @@ class FixBrittleBreak : public Fix {
   void restart(char *) override;
 
   // the criterion's settings, for the quasi-static solver
-  double toughness(int type) const { return kic[type]; }
+  // the toughness the criterion compares K_tt with: alpha K_IC (alpha = 1
+  // without lattice_factor), set at init
+  double toughness(int type) const { return kic_eff[type]; }
   bool breaks_worst_only() const { return rule == WORST; }
   bool intact_pairs() const { return intact_pairs_only; }
   bool keeps_contact() const { return contact; }
@@ -69,6 +71,8 @@ class FixBrittleBreak : public Fix {
   enum Rule { ALL, WORST };
   enum FileMode { FILE_AUTO, FILE_NEW, FILE_CONTINUE };
   double *kic;           // K_IC per bond type
+  double *kic_eff;       // alpha K_IC per bond type, the criterion's threshold
+  double factor_value;   // lattice_factor VALUE; 1: none; 0: auto (alpha of each type's nu)
   Rule rule;
   int contact;
   int intact_pairs_only;    // pairs with a broken bond are skipped (MODEL convention)
