@@ -216,7 +216,10 @@ def run_quasistatic(args, case, workdir):
                          kinkfile=stem + ".kink", pathfile=stem + ".path.json")
     if case.scene == "biaxial":    # its crack-face check reads the final lattice and bonds
         variables.update(dump="yes", lattice=stem + ".lattice", bonds=stem + ".bonds")
-    deck = os.path.join(ROOT, deck_rel)
+    # a private copy of the deck, since LAMMPS reads its input as it goes
+    deck = os.path.join(workdir, case.scene + "." + os.path.basename(deck_rel))
+    if not os.path.exists(deck):
+        shutil.copy(os.path.join(ROOT, deck_rel), deck)
     cmd = [args.launcher, "-in", deck, "-log", "none", "-screen", "none"]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
