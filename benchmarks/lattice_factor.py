@@ -36,6 +36,8 @@ import threading
 
 import numpy as np
 
+from sweep import load_runs as load    # noqa: E402  (one JSON-lines reader)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(ROOT, "examples", "boundary-layer", "in.kfield")
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "lattice_factor")
@@ -66,17 +68,6 @@ def grid():
                 for mode in MODES:
                     for R in RADII:
                         yield nu, phi, tip, mode, R
-
-
-def load(path):
-    out = {}
-    if os.path.exists(path):
-        with open(path) as f:
-            for line in f:
-                if line.strip():
-                    r = json.loads(line)
-                    out[r["key"]] = r
-    return out
 
 
 def run_one(launcher, nu, phi, tip, mode, R, workdir):
