@@ -88,6 +88,11 @@ bad_input(newton_bond_on "-var;newton;on" "ERROR: Bond style brittle requires ne
 bad_input(no_ghost_velocities "-var;vel;no" "ERROR: Bond style brittle with damp > 0 requires ghost velocities: use 'comm_modify vel yes'")
 
 add_test(NAME launcher_clear COMMAND ${LMP} -log none -in ${DECKS}/in.clear)
+# restart files written before the settings had a format number still read
+add_test(NAME restart_first_format COMMAND ${LMP} -log none -in ${DECKS}/in.restart_format1
+  -var data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(restart_first_format PROPERTIES
+  PASS_REGULAR_EXPRESSION "format 1 restart: broken 38 ebond 0.002793216683352")
 set_tests_properties(launcher_clear PROPERTIES
   PASS_REGULAR_EXPRESSION "pass 2: bond style brittle ok" FAIL_REGULAR_EXPRESSION "ERROR")
 add_test(NAME launcher_restart2data
@@ -129,6 +134,14 @@ add_executable(test_static_system test_static_system.cpp)
 target_link_libraries(test_static_system PRIVATE brittledem GTest::gtest GTest::gtest_main)
 target_compile_options(test_static_system PRIVATE -Wall -Wextra)
 add_test(NAME static_system COMMAND test_static_system)
+# the same tests with Eigen's SimplicialLDLT, the factorisation used where
+# CHOLMOD is not found (pure C++ and Eigen: no LAMMPS needed)
+add_executable(test_static_system_eigen test_static_system.cpp
+  ${PKG_DIR}/brittle_static_system.cpp ${PKG_DIR}/brittle_static_factor.cpp)
+target_include_directories(test_static_system_eigen PRIVATE ${PKG_DIR})
+target_link_libraries(test_static_system_eigen PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
+target_compile_options(test_static_system_eigen PRIVATE -Wall -Wextra)
+add_test(NAME static_system_eigen COMMAND test_static_system_eigen)
 
 add_executable(test_pair_criterion test_pair_criterion.cpp)
 target_link_libraries(test_pair_criterion PRIVATE brittledem GTest::gtest GTest::gtest_main)
@@ -190,6 +203,7 @@ function(quasistatic_case name regex)
   set_tests_properties(quasistatic_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 quasistatic_case(restart "quasistatic restart: broken before 11, after restart 11.*quasistatic data file: broken before 11, after read_data 11")
+quasistatic_case(deleted_partner "quasistatic after delete_atoms: broken [0-9]+")
 quasistatic_case(empty_group "ERROR: Brittle/quasistatic: group none of displace has no atoms")
 quasistatic_case(conflict "ERROR.*Brittle/quasistatic: conflicting constraints: atom [0-9]+ is held at dy = 1 and 0 \\(group all\\)")
 quasistatic_case(no_displace "ERROR: Brittle/quasistatic: no displace keyword: nothing loads the lattice")

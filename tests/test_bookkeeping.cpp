@@ -160,6 +160,91 @@ TEST(Bookkeeping, ResetAtomIdsKeepsTheLatticeState)
   EXPECT_NEAR(compact.ke, gaps.ke, 1e-9 * gaps.ke);
 }
 
+// ruptures dropped from the topology (delete_bonds remove) keep their
+// partner IDs in the state: after delete_atoms they still count once, and
+// after reset_atom_ids every such slot names its partner's new ID, or
+// GONE_PARTNER where the partner was deleted (one rank)
+namespace {
+struct DroppedSlots {
+  double broken = 0.0;
+  long dropped = 0, gone = 0, unpaired = 0;
+};
+DroppedSlots dropped_slots(LammpsSession &s)
+{
+  BrittleState state;
+  state.bind(s.lmp);
+  Atom *atom = s.lmp->atom;
+  DroppedSlots out;
+  out.broken = value(s, "f_break[2]");
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int q = 0; q < state.nslots; q++) {
+      if (!(state.flags(i, q) & BrittleState::DROPPED)) continue;
+      const tagint p = state.partner(i, q);
+      out.dropped++;
+      if (p == BrittleState::GONE_PARTNER) {
+        out.gone++;
+        continue;
+      }
+      const int j = atom->map(p);
+      const int r = j >= 0 ? state.find(j, atom->tag[i]) : -1;
+      if (r < 0 || !(state.flags(j, r) & BrittleState::DROPPED)) out.unpaired++;
+    }
+  return out;
+}
+
+DroppedSlots after_deletions(bool reset_ids)
+{
+  LammpsSession s;
+  LatticeSpec spec;
+  spec.nx = 10;
+  spec.ny = 6;
+  s.cmd(lattice_deck(spec));
+  s.cmd("run 0\nbrittle/crack 1.2 5.1 7.3 5.1\nfix break all brittle/break 1 kic 100\nrun 0");
+  const double cut = value(s, "f_break[2]");
+  s.cmd("region band block INF INF 4.0 5.8 INF INF units box\ngroup band region band\n"
+        "delete_bonds band multi remove\nrun 0");
+  EXPECT_EQ(value(s, "f_break[2]"), cut);
+  // the corner takes the lower ends of the crack's left half: their
+  // partners above survive
+  s.cmd("region corner block INF 4.0 INF 5.1 INF INF units box\n"
+        "delete_atoms region corner bond yes");
+  if (reset_ids) s.cmd("reset_atom_ids");
+  s.cmd("run 0");
+  DroppedSlots d = dropped_slots(s);
+  std::printf("%s: %g cut, %g broken after the deletion; %ld dropped slots, %ld with a deleted "
+              "partner, %ld without their partner's slot\n",
+              reset_ids ? "delete_atoms + reset_atom_ids" : "delete_atoms", cut, d.broken, d.dropped,
+              d.gone, d.unpaired);
+  EXPECT_EQ(d.broken, cut);    // no rupture had both ends in the corner
+  return d;
+}
+}    // namespace
+
+TEST(Bookkeeping, DroppedRupturesFollowDeletionsAndNewIds)
+{
+  const DroppedSlots kept = after_deletions(false), renamed = after_deletions(true);
+  EXPECT_GT(kept.gone, 0);
+  EXPECT_EQ(kept.unpaired, 0);
+  EXPECT_EQ(renamed.unpaired, 0);
+  EXPECT_EQ(renamed.gone, kept.gone);
+  EXPECT_EQ(renamed.dropped, kept.dropped);
+}
+
+// fix brittle/peak defined off a multiple of N, on a variable of a
+// compute that is only current when asked for (pe): the first sample has it
+TEST(Bookkeeping, FixPeakAsksForItsComputesOffAMultipleOfN)
+{
+  LammpsSession s;
+  s.cmd(lattice_deck(LatticeSpec()));
+  s.cmd("fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.0005\n"
+        "velocity all create 0.01 4 loop geom\nthermo 100\nrun 5\n"
+        "variable e equal pe\nfix p all brittle/peak 10 v_e\nrun 15");    // to step 20: sampled at 10 and 20
+  std::printf("defined at step 5: peak %.12g at step %g, last %.12g\n", value(s, "f_p[2]"),
+              value(s, "f_p[4]"), value(s, "f_p[1]"));
+  EXPECT_NEAR(value(s, "f_p[1]"), value(s, "pe"), 1e-12 * std::fabs(value(s, "pe")));
+  EXPECT_TRUE(value(s, "f_p[4]") == 10.0 || value(s, "f_p[4]") == 20.0);
+}
+
 // fix brittle/peak: the running peak of a variable, its step, the ratio
 // of the last value to it, and the peak kept across a restart file
 TEST(Bookkeeping, FixPeakFollowsTheRunningPeakAcrossARestart)

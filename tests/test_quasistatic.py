@@ -129,5 +129,40 @@ with tempfile.TemporaryDirectory() as tmp:
     ids = lambda path: [tuple(line.split()[:3]) for line in open(path) if not line.startswith("#")]
     check(len(ids(one)) > 10 and ids(one) == ids(two) and series(sers[0]) == series(sers[1]),
           f"MT L/d 22: {len(ids(one))} ruptures, identical on 1 and 2 ranks (IDs, steps and load factors)")
+    # dump frames: every N events and at the last, each the lattice after
+    # its event's ruptures; the configuration left behind is the last frame
+    qs_deck = os.path.join(src, "tests", "decks", "in.quasistatic")
+
+    def frames(every, stop):
+        d = tempfile.mkdtemp(dir=tmp)
+        p = run(qs_deck, [("case", "dumps"), ("dir", d), ("every", every), ("stop", stop)])
+        got = {}
+        for name in os.listdir(d):
+            with open(os.path.join(d, name)) as f:
+                lines = f.read().splitlines()
+            at = lines.index("ITEM: ATOMS id x y") + 1
+            xy = [tuple(map(float, line.split()[1:])) for line in lines[at:]]
+            got["left" if name == "left.txt" else int(name.split(".")[1])] = xy
+        return p, got
+
+    def apart(a, b):
+        return max(max(abs(p[0] - q[0]), abs(p[1] - q[1])) for p, q in zip(a, b))
+
+    p, natural = frames(1, "print 10")
+    events = max(k for k in natural if k != "left")
+    check(p.returncode == 0 and sorted(k for k in natural if k != "left") == list(range(1, events + 1))
+          and apart(natural["left"], natural[events]) < 1e-12,
+          f"dump 1, natural end: a frame at each of {events} events; the atoms are left as the last one")
+    p, every3 = frames(3, "print 10")
+    want = sorted(set(range(3, events + 1, 3)) | {events})
+    check(sorted(k for k in every3 if k != "left") == want
+          and all(apart(every3[k], natural[k]) < 1e-12 for k in want),
+          f"dump 3: frames at events {want}, the same as with dump 1")
+    p, stopped = frames(2, "stop ruptures 5")
+    check(sorted(k for k in stopped if k != "left") == [2, 4, 5]
+          and apart(stopped[5], natural[5]) < 1e-12 and apart(stopped["left"], natural[5]) < 1e-12
+          and apart(natural[5], natural[4]) > 1e-6,
+          "dump 2, stop ruptures 5: frames at 2, 4, 5; the last frame and the atoms left are the "
+          "lattice after the 5th event's ruptures (as the natural run's frame 5)")
 print(f"{checks - failed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

@@ -25,27 +25,27 @@ struct Lattice {
   int n() const { return (int) xy.size() / 2; }
 };
 
-// a hexagonal patch of nx by ny disks, d = 1, bonds between neighbours
-Lattice hex_patch(int nx, int ny, double kt = KT)
+// a hexagonal patch of nx by ny disks, d = length, bonds between neighbours
+Lattice hex_patch(int nx, int ny, double kt = KT, double length = 1.0, double stiffness = 1.0)
 {
   Lattice L;
   for (int j = 0; j < ny; j++)
     for (int i = 0; i < nx; i++) {
-      L.xy.push_back(i + 0.5 * (j % 2));
-      L.xy.push_back(j * SQRT3 / 2);
+      L.xy.push_back(length * (i + 0.5 * (j % 2)));
+      L.xy.push_back(length * j * SQRT3 / 2);
     }
   for (int a = 0; a < L.n(); a++)
     for (int b = a + 1; b < L.n(); b++) {
       const double rx = L.xy[2 * b] - L.xy[2 * a], ry = L.xy[2 * b + 1] - L.xy[2 * a + 1];
       const double l = std::hypot(rx, ry);
-      if (l > 1.1) continue;
+      if (l > 1.1 * length) continue;
       StaticBond s;
       s.a = a;
       s.b = b;
       const LinearRows rows = linear_rows(rx / l, ry / l, l);
       for (int q = 0; q < 6; q++) s.n[q] = rows.n[q], s.t[q] = rows.t[q];
-      s.kn = KN;
-      s.kt = kt;
+      s.kn = KN * stiffness;
+      s.kt = kt * stiffness;
       L.bonds.push_back(s);
     }
   return L;
@@ -98,7 +98,8 @@ TEST(StaticSystem, PatchTestGivesTheAffineField)
     for (int c = 0; c < 2; c++) err = std::max(err, std::fabs(u[3 * k + c] - affine(k, c)));
     err = std::max(err, std::fabs(u[3 * k + 2] - w));
   }
-  std::printf("patch test, %d disks: largest error of u and theta %.2e (strain 1e-3)\n", L.n(), err);
+  std::printf("patch test, %d disks (%s): largest error of u and theta %.2e (strain 1e-3)\n", L.n(),
+              StaticFactor::name(), err);
   EXPECT_LT(err, 1e-13);
 }
 
@@ -224,12 +225,183 @@ TEST(StaticSystem, MechanismsAreRemovedWithoutChangingForces)
   const std::vector<double> fg = (gone.solve(), gone.nodal_forces());
   double d = 0.0;
   for (size_t q = 0; q < fh.size(); q++) d = std::max(d, std::fabs(fh[q] - fg[q]));
-  std::printf("hanging disk: dropped %d, its bond's force %.2e, forces differ by %.2e\n",
-              (int) hang.dropped_disk(corner), KN * hang.normal(kept) * 0.0 + hang.normal_stiffness(kept),
-              d / max_abs(fg));
+  // the dropped disk follows its neighbour: the bond it hangs by is unstrained
+  const double scale = max_abs(hang.solve());
+  std::printf("hanging disk: dropped %d, forces differ by %.2e; its bond's dn %.2e, dt %.2e "
+              "(of max |u| %.3f)\n",
+              (int) hang.dropped_disk(corner), d / max_abs(fg), hang.normal(kept),
+              hang.tangential(kept), scale);
   EXPECT_TRUE(hang.dropped_disk(corner));
   EXPECT_EQ(hang.normal_stiffness(kept), 0.0);
   EXPECT_LT(d / max_abs(fg), 1e-11);
+  EXPECT_LT(std::fabs(hang.normal(kept)), 1e-14 * scale);
+  EXPECT_LT(std::fabs(hang.tangential(kept)), 1e-14 * scale);
+}
+
+// the forces with compression-only contacts on the given bonds, by brute
+// force: of all 2^n choices of closed contacts (kn-only bonds) and open
+// ones, the one whose closed contacts push and open ones gap
+std::vector<double> forces_by_enumeration(const Lattice &L, const std::vector<int> &contacts,
+                                          const std::vector<double> &imposed, int &closed_set)
+{
+  const int n = (int) contacts.size();
+  for (int set = 0; set < (1 << n); set++) {
+    std::vector<StaticBond> bonds = L.bonds;
+    for (int c = 0; c < n; c++) {
+      if (set >> c & 1) bonds[contacts[c]].kt = 0.0;
+      else bonds[contacts[c]].kind = StaticBond::OPEN;
+    }
+    StaticSystem sys(L.n(), bonds, imposed, L.xy);
+    const double scale = max_abs(sys.solve());
+    bool consistent = true;
+    for (int c = 0; c < n; c++) {
+      const double m = sys.normal(contacts[c]);
+      consistent &= (set >> c & 1) ? m <= 1e-12 * scale : m >= -1e-12 * scale;
+    }
+    if (consistent) {
+      closed_set = set;
+      return sys.nodal_forces();
+    }
+  }
+  closed_set = -1;
+  return {};
+}
+
+// a disk hanging by one bond is dropped; squeezed, its broken bonds'
+// contacts close onto it and it carries load again: the forces are those
+// of the exact contact solution (by enumeration)
+TEST(StaticSystem, AContactClosingOntoADroppedDiskRevivesIt)
+{
+  const int nx = 9, ny = 9, middle = 4 * nx + 4;
+  const Lattice L = hex_patch(nx, ny);
+  // squeezed along x between the side columns, sheared a little
+  std::vector<double> imposed(3 * L.n(), NaN);
+  for (int j = 0; j < ny; j++) {
+    imposed[3 * (j * nx)] = 0.0;
+    imposed[3 * (j * nx) + 1] = 0.0;
+    imposed[3 * (j * nx + nx - 1)] = -1.0;
+    imposed[3 * (j * nx + nx - 1) + 1] = 0.3;
+  }
+  std::vector<int> contacts;
+  int kept = -1;
+  for (int b = 0; b < (int) L.bonds.size(); b++)
+    if (L.bonds[b].a == middle || L.bonds[b].b == middle) {
+      if (kept < 0) kept = b;
+      else contacts.push_back(b);
+    }
+  StaticSystem grown(L.n(), L.bonds, imposed, L.xy), hanging(L.n(), L.bonds, imposed, L.xy);
+  grown.solve();
+  for (int b : contacts) {
+    grown.break_bond(b, true);
+    hanging.break_bond(b, false);
+  }
+  const std::vector<double> fg = (grown.solve(), grown.nodal_forces());
+  hanging.solve();
+  int closed_set = 0;
+  const std::vector<double> fe = forces_by_enumeration(L, contacts, imposed, closed_set);
+  ASSERT_FALSE(fe.empty()) << "no consistent set of contacts";
+  double d = 0.0, carried = 0.0;
+  for (size_t q = 0; q < fg.size(); q++) d = std::max(d, std::fabs(fg[q] - fe[q]));
+  int closed = 0, expected_closed = 0;
+  for (int c = 0; c < (int) contacts.size(); c++) {
+    closed += grown.contact_closed(contacts[c]);
+    expected_closed += closed_set >> c & 1;
+    carried = std::max(carried, std::fabs(grown.normal(contacts[c])) * KN);
+  }
+  std::printf("%zu bonds cut: open, the disk is dropped (%d); with contacts it is kept (%d), "
+              "%d closed (exact: %d), pushing up to %.3g; forces differ from the exact "
+              "solution by %.2e\n",
+              contacts.size(), (int) hanging.dropped_disk(middle), (int) grown.dropped_disk(middle),
+              closed, expected_closed, carried, d / max_abs(fe));
+  ASSERT_EQ(contacts.size(), 5u);
+  EXPECT_TRUE(hanging.dropped_disk(middle));
+  EXPECT_FALSE(grown.dropped_disk(middle));
+  EXPECT_GE(expected_closed, 2);
+  EXPECT_EQ(closed, expected_closed);
+  EXPECT_GT(carried, 1e-3 * max_abs(fe));
+  EXPECT_LT(d / max_abs(fe), 1e-11);
+}
+
+// ruptures in any order, with contacts, under shear and compression: the
+// forces do not depend on the history (the system grown one rupture at a
+// time against one built with the same bonds broken)
+TEST(StaticSystem, ForcesDoNotDependOnTheOrderOfRuptures)
+{
+  const int nx = 10, ny = 10;
+  const Lattice L = hex_patch(nx, ny);
+  std::vector<double> imposed(3 * L.n(), NaN);
+  for (int i = 0; i < nx; i++) {
+    imposed[3 * i] = imposed[3 * i + 1] = 0.0;
+    const int top = (ny - 1) * nx + i;
+    imposed[3 * top] = 0.6;
+    imposed[3 * top + 1] = -0.4;
+  }
+  std::mt19937 gen(11);
+  std::uniform_int_distribution<int> pick(0, (int) L.bonds.size() - 1);
+  double worst = 0.0;
+  long revived_runs = 0;
+  for (int trial = 0; trial < 6; trial++) {
+    StaticSystem grown(L.n(), L.bonds, imposed, L.xy);
+    std::vector<StaticBond> cut = L.bonds;
+    for (int r = 0; r < 60; r++) {
+      const int b = pick(gen);
+      if (cut[b].kind != StaticBond::INTACT) continue;
+      grown.break_bond(b, true);
+      cut[b].kind = StaticBond::CONTACT;
+      grown.solve();
+    }
+    StaticSystem fresh(L.n(), cut, imposed, L.xy);
+    const std::vector<double> fg = grown.nodal_forces();
+    const std::vector<double> ff = (fresh.solve(), fresh.nodal_forces());
+    double d = 0.0;
+    for (size_t q = 0; q < fg.size(); q++) d = std::max(d, std::fabs(fg[q] - ff[q]));
+    worst = std::max(worst, d / max_abs(ff));
+    for (int k = 0; k < L.n(); k++) revived_runs += grown.dropped_disk(k) != fresh.dropped_disk(k);
+  }
+  std::printf("6 histories of up to 60 ruptures with contacts: forces differ by %.2e at most; "
+              "%ld disks dropped in one and not the other\n",
+              worst, revived_runs);
+  EXPECT_LT(worst, 1e-10);
+}
+
+// the same lattice in other units (disks of 1e-6 and 1e7, stiffness 1e9
+// times): displacements scale with the length, rotations do not, and no
+// pivot test mistakes a healthy lattice for a singular one
+TEST(StaticSystem, TheUnitsDoNotMatter)
+{
+  const int nx = 12, ny = 12;
+  std::vector<double> reference;
+  for (double length : {1.0, 1e-6, 1e7}) {
+    const Lattice L = hex_patch(nx, ny, KT, length, 1e9);
+    std::vector<double> imposed = pulled(L, nx, ny, length);
+    StaticSystem::Options opt;
+    opt.max_columns = 9;    // refactorisations, and the update, along the way
+    std::vector<double> u;
+    try {
+      StaticSystem sys(L.n(), L.bonds, imposed, L.xy, opt);
+      std::mt19937 gen(5);
+      std::uniform_int_distribution<int> pick(0, (int) L.bonds.size() - 1);
+      for (int r = 0; r < 30; r++) {
+        sys.break_bond(pick(gen), true);
+        sys.solve();
+      }
+      u = sys.solve();
+    } catch (const std::exception &e) {
+      ADD_FAILURE() << "length " << length << ": " << e.what();
+      continue;
+    }
+    for (size_t q = 0; q < u.size(); q++)
+      if (q % 3 != 2) u[q] /= length;
+    if (reference.empty()) {
+      reference = u;
+      continue;
+    }
+    double d = 0.0;
+    for (size_t q = 0; q < u.size(); q++) d = std::max(d, std::fabs(u[q] - reference[q]));
+    std::printf("disks of %g: displacements / d and rotations differ from d = 1 by %.2e\n", length,
+                d / max_abs(reference));
+    EXPECT_LT(d / max_abs(reference), 1e-9);
+  }
 }
 
 // central forces (nu = 1/3, kt = 0): no rotation unknowns; two triangles

@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "brittle_contact_law.h"
+#include "brittle_id_lookup.h"
 #include "brittle_timestep.h"
 #include "comm.h"
 #include "domain.h"
@@ -19,6 +20,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace BrittleDEM;
@@ -277,7 +280,8 @@ int BondBrittle::state_slot(int i, int j)
 
 /* ----------------------------------------------------------------------
    free the slots of intact bonds an atom no longer has (delete_bonds);
-   broken ones stay, flagged dropped, so the rupture is still counted
+   broken ones stay, flagged dropped, so the rupture is still counted;
+   a dropped one whose partner was deleted names GONE_PARTNER instead
 ------------------------------------------------------------------------- */
 
 void BondBrittle::collect_stale_slots()
@@ -297,6 +301,18 @@ void BondBrittle::collect_stale_slots()
       else
         state.clear_slot(i, s);
     }
+  // a dropped rupture whose other atom was deleted: counted once, on this end
+  std::vector<tagint> asked;
+  std::vector<std::pair<int, int>> where;
+  for (int i = 0; i < nlocal; i++)
+    for (int s = 0; s < state.nslots; s++)
+      if (state.partner(i, s) > 0 && (state.flags(i, s) & BrittleState::DROPPED)) {
+        asked.push_back(state.partner(i, s));
+        where.emplace_back(i, s);
+      }
+  const std::vector<tagint> exists = lookup_owned_atoms(lmp, asked, atom->tag, atom->tag);
+  for (size_t q = 0; q < asked.size(); q++)
+    if (!exists[q]) state.set_partner(where[q].first, where[q].second, BrittleState::GONE_PARTNER);
 }
 
 /* ----------------------------------------------------------------------
@@ -543,25 +559,36 @@ void BondBrittle::read_restart(FILE *fp)
 }
 
 // the slot count must match the stored per-atom state when it is re-created;
-// the time-step policy is kept too (settings() is not called again)
+// the time-step policy is kept too (settings() is not called again). The
+// first int is a (negative) format number: files of the first format hold
+// the slot count alone, which is positive
 void BondBrittle::write_restart_settings(FILE *fp)
 {
-  const int have[2] = {BrittleState::slots_of(lmp), overstep_error};
-  fwrite(have, sizeof(int), 2, fp);
+  const int have[3] = {RESTART_FORMAT, BrittleState::slots_of(lmp), overstep_error};
+  fwrite(have, sizeof(int), 3, fp);
   fwrite(&guard, sizeof(double), 1, fp);
 }
 
 void BondBrittle::read_restart_settings(FILE *fp)
 {
-  int have[2];
+  int have[3] = {0, 0, overstep_error};
   if (comm->me == 0) {
-    utils::sfread(FLERR, have, sizeof(int), 2, fp, nullptr, error);
-    utils::sfread(FLERR, &guard, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, have, sizeof(int), 1, fp, nullptr, error);
+    if (have[0] == RESTART_FORMAT) {
+      utils::sfread(FLERR, have + 1, sizeof(int), 2, fp, nullptr, error);
+      utils::sfread(FLERR, &guard, sizeof(double), 1, fp, nullptr, error);
+    } else if (have[0] > 0) {
+      have[1] = have[0];    // the first format: the slot count, default policy
+    }
   }
-  MPI_Bcast(have, 2, MPI_INT, 0, world);
+  MPI_Bcast(have, 3, MPI_INT, 0, world);
   MPI_Bcast(&guard, 1, MPI_DOUBLE, 0, world);
-  nslots = have[0];
-  overstep_error = have[1];
+  if (have[0] != RESTART_FORMAT && have[0] <= 0)
+    error->all(FLERR, "Bond brittle: the restart file holds settings of format {}, which this "
+                      "version does not know (it writes {}): a newer BRITTLE-DEM wrote it",
+               -have[0], -RESTART_FORMAT);
+  nslots = have[1];
+  overstep_error = have[2];
 }
 
 void BondBrittle::write_data(FILE *fp)

@@ -143,6 +143,7 @@ class BondBrittle : public Bond {
   double max_length;           // longest reference length, for comm estimates
   double guard;                // safety fraction of the critical step; 0: no warning
   int overstep_error;          // 1: a step above the critical one stops the run (critical error)
+  static constexpr int RESTART_FORMAT = -2;    // of write_restart_settings; the first had none
   int accounting;              // 1: accumulate the dampers' work
   double dissipated;           // damping work on all bonds, accumulated
   BrittleState state;

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <mpi.h>
 #include <thread>
@@ -338,6 +339,8 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
     for (int s = 0; s < (int) v[HEAD - 1]; s++) {
       const double *w = v + HEAD + 5 * s;
       const int b = index_of((tagint) w[0]);
+      // a rupture dropped from the topology whose other atom was deleted: nothing to gather
+      if (b < 0 && ((int) w[1] & BrittleState::DROPPED)) continue;
       if (b < 0)
         error->one(FLERR, "Brittle/quasistatic: atom {} is bonded to atom {}, which does not exist",
                    disks[a].tag, (tagint) w[0]);
@@ -578,14 +581,13 @@ void BrittleQuasistatic::command(int narg, char **arg)
   FILE *series = open_series(m);
   Tally t;
   std::string reason = "stop ruptures";
-  while (true) {
+  // rank 0's part of a step; an error there stops every rank with its message
+  auto on_root = [&](const std::function<int()> &work) {
     int status = GO_ON;
     std::string message;
-    std::vector<double> packed;
-    double lambda = 0.0;
     if (comm->me == 0) {
       try {
-        status = next_event(*lattice, m, series, t, packed, lambda, reason);
+        status = work();
       } catch (const StaticSingular &e) {
         status = FAILED;
         message = fmt::format("{} near atom {}: a part of the lattice can move without deforming "
@@ -599,6 +601,23 @@ void BrittleQuasistatic::command(int narg, char **arg)
     if (status == FAILED) {
       const std::string text = broadcast(message, world);
       error->all(FLERR, "Brittle/quasistatic: at event {}: {}", t.events + 1, text);
+    }
+    return status;
+  };
+  // an event's dump frame shows the lattice after its ruptures, at its
+  // critical load: the solve that finds the next event (or, at the end, one
+  // more) gives it, so it is written then, before the next ruptures
+  bool frame_due = false;
+  double lambda = 0.0;
+  int status = GO_ON;
+  while (true) {
+    std::vector<double> packed;
+    const double lambda_before = lambda;
+    status = on_root([&] { return next_event(*lattice, m, series, t, packed, lambda, reason); });
+    if (frame_due || (status == STOP && dump_every > 0 && t.events > 0 && t.events % dump_every)) {
+      place(lambda_before, true);
+      output->write_dump(update->ntimestep);
+      frame_due = false;
     }
     if (status == STOP) break;
     // every rank: the event's ruptures through the fix (flags, records, counters)
@@ -617,21 +636,29 @@ void BrittleQuasistatic::command(int narg, char **arg)
     t.events++;
     update->ntimestep++;
     fix->break_bonds(breaks);
-    const bool last = status == LAST;
-    if (dump_every > 0 && (t.events % dump_every == 0 || last)) {
-      place(lambda, true);
-      output->write_dump(update->ntimestep);
-    }
+    frame_due = dump_every > 0 && (t.events % dump_every == 0 || status == LAST);
     if (comm->me == 0 && print_every > 0 && (t.events % print_every == 0 || t.events == 1))
       utils::logmesg(lmp,
                      "brittle/quasistatic: event {}: {} ruptures, lambda {:.8g}, load {:.8g} "
                      "(peak {:.8g}), {:.1f} s\n",
                      t.events, t.ruptures, lambda, t.last, t.peak, MPI_Wtime() - start);
-    if (last) break;
+    if (status == LAST) break;
   }
   if (series) fclose(series);
+  // a stop condition ended it: solve once more after the last ruptures
+  if (status == LAST && (frame_due || leave_loaded)) {
+    on_root([&] {
+      if (frame_due) lattice->next_ruptures();    // the ratios too
+      else lattice->solve();
+      return GO_ON;
+    });
+    if (frame_due) {
+      place(lambda, true);
+      output->write_dump(update->ntimestep);
+    }
+  }
 
-  // the configuration left in the atoms
+  // the configuration left in the atoms: after the last ruptures, at their load
   double results[9] = {t.peak, t.lambda_peak, t.first, t.lambda_first, t.last, t.lambda_last,
                         (double) t.ruptures, t.first_x, t.first_y};
   MPI_Bcast(results, 9, MPI_DOUBLE, 0, world);

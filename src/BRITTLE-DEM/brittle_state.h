@@ -39,6 +39,9 @@ class BrittleState {
   // FACE: its contact pushes along a crack-face normal (brittle_face_contact.h)
   // whose angle psi to the bond is packed in the flags' bits from FACE_SHIFT
   enum SlotFlag { BROKEN = 1, NO_CONTACT = 2, DROPPED = 4, FACE = 8 };
+  // partner of a dropped slot whose atom was deleted (and the IDs reset):
+  // no atom ID matches it; the slot still counts its rupture, once
+  static constexpr int GONE_PARTNER = -1;
   static constexpr int FACE_SHIFT = 8;
   static constexpr int FACE_STEPS = 1 << 21;    // per pi/2: 7.5e-7 rad resolution
   static constexpr double HALF_PI = 1.57079632679489661923;

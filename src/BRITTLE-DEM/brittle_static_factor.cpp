@@ -45,6 +45,14 @@ class CholmodFactor : public Eigen::CholmodSupernodalLLT<StaticFactor::Sparse, E
 
 struct StaticFactor::Impl {
   CholmodFactor llt;
+  Eigen::VectorXd scale;
+  long factorize_scaled(const Sparse &A)
+  {
+    llt.compute(A);
+    return llt.breakdown_row();
+  }
+  Eigen::MatrixXd solve_scaled(const Eigen::MatrixXd &B) const { return llt.solve(B); }
+  double nonzeros() const { return llt.nonzeros(); }
 };
 
 const char *StaticFactor::name()
@@ -52,26 +60,39 @@ const char *StaticFactor::name()
   return "CHOLMOD supernodal LL^T";
 }
 
-long StaticFactor::factorize(const Sparse &A)
-{
-  impl->llt.compute(A);
-  return impl->llt.breakdown_row();
-}
-
-Eigen::MatrixXd StaticFactor::solve(const Eigen::MatrixXd &B) const
-{
-  return impl->llt.solve(B);
-}
-
-double StaticFactor::factor_nonzeros() const
-{
-  return impl->llt.nonzeros();
-}
 
 #else
 
 struct StaticFactor::Impl {
   Eigen::SimplicialLDLT<StaticFactor::Sparse, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  Eigen::VectorXd scale;
+  long factorize_scaled(const Sparse &A)
+  {
+    ldlt.compute(A);
+    if (ldlt.info() != Eigen::Success) {
+      // an exact zero pivot stops Eigen there, leaving the later pivots
+      // unset: a small shift lets it run through, and the mechanism shows
+      // as the smallest pivot
+      ldlt.setShift(SINGULAR_PIVOT);
+      ldlt.compute(A);
+      ldlt.setShift(0.0);
+      if (ldlt.info() != Eigen::Success) return -2;
+      return breakdown_row();
+    }
+    return breakdown_row();
+  }
+  // the row of A with the smallest pivot, if it is a zero against the largest
+  long breakdown_row() const
+  {
+    const Eigen::VectorXd d = ldlt.vectorD();
+    if (d.size() == 0) return -1;
+    Eigen::Index low = 0;
+    const double smallest = d.minCoeff(&low), largest = d.cwiseAbs().maxCoeff();
+    if (smallest > SINGULAR_PIVOT * largest) return -1;
+    return ldlt.permutationPinv().indices()(low);    // the permuted row back to a row of A
+  }
+  Eigen::MatrixXd solve_scaled(const Eigen::MatrixXd &B) const { return ldlt.solve(B); }
+  double nonzeros() const { return (double) ldlt.matrixL().nestedExpression().nonZeros(); }
 };
 
 const char *StaticFactor::name()
@@ -79,29 +100,36 @@ const char *StaticFactor::name()
   return "Eigen SimplicialLDLT (AMD)";
 }
 
+#endif
+
+/* ----------------------------------------------------------------------
+   A is factorised as S A S with S = diag(A)^-1/2, so that the pivot tests
+   see a unit diagonal: rotations (stiffness ~ kt l0^2) and translations
+   (~ kn) alike, in any units
+------------------------------------------------------------------------- */
+
 long StaticFactor::factorize(const Sparse &A)
 {
-  impl->ldlt.compute(A);
-  const Eigen::VectorXd d = impl->ldlt.vectorD();
-  if (d.size() == 0) return 0;
-  Eigen::Index low = 0;
-  const double smallest = d.minCoeff(&low), largest = d.cwiseAbs().maxCoeff();
-  if (impl->ldlt.info() == Eigen::Success && smallest > SINGULAR_PIVOT * largest) return -1;
-  // the permuted row back to a row of A
-  return impl->ldlt.permutationPinv().indices()(low);
+  const Eigen::Index n = A.rows();
+  impl->scale.resize(n);
+  const Eigen::VectorXd diag = A.diagonal();
+  for (Eigen::Index i = 0; i < n; i++) {
+    if (!(diag[i] > 0.0)) return (long) i;    // no stiffness at all at that unknown
+    impl->scale[i] = 1.0 / std::sqrt(diag[i]);
+  }
+  Sparse scaled = impl->scale.asDiagonal() * A * impl->scale.asDiagonal();
+  return impl->factorize_scaled(scaled);
 }
 
 Eigen::MatrixXd StaticFactor::solve(const Eigen::MatrixXd &B) const
 {
-  return impl->ldlt.solve(B);
+  return impl->scale.asDiagonal() * impl->solve_scaled(impl->scale.asDiagonal() * B);
 }
 
 double StaticFactor::factor_nonzeros() const
 {
-  return (double) impl->ldlt.matrixL().nestedExpression().nonZeros();
+  return impl->nonzeros();
 }
-
-#endif
 
 StaticFactor::StaticFactor() : impl(new Impl) {}
 StaticFactor::~StaticFactor() = default;

@@ -110,10 +110,15 @@ double BrittleStaticLattice::reaction(int bits, int c) const
    selection and stress of the shared headers
 ------------------------------------------------------------------------- */
 
-std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures()
+void BrittleStaticLattice::solve()
 {
   displacement = sys->solve();
   forces = sys->nodal_forces();
+}
+
+std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures()
+{
+  solve();
   const int n = (int) disk.size();
   ratio_unit.assign(n, 0.0);
   std::vector<Critical> found;

@@ -55,6 +55,8 @@ class BrittleStaticLattice {
   // solve at unit load and find what breaks next under the fix's rule
   // (empty: no pair is in tension)
   std::vector<Critical> next_ruptures();
+  // solve at unit load only (u(), reaction()), without the criterion
+  void solve();
   // per disk, the largest K_tt / (alpha K_IC) of its pairs at unit load, at the last solve
   const std::vector<double> &ratios() const { return ratio_unit; }
   void break_bond(int b);    // with a contact if the fix keeps contacts

@@ -24,6 +24,7 @@ constexpr double RIGID_TOLERANCE = 1e-10;    // a rigid mode no held unknown mov
 constexpr double UPDATE_PIVOT = 1e-13;       // a pivot of the update this small: singular
 constexpr int MAX_CONTACT_ITERATIONS = 200;
 constexpr int MAX_MECHANISMS = 10000;        // held at one factorisation
+constexpr double LOADED_HOLD = 1e-9;         // a held mechanism's force against the largest reaction
 
 // the dof of entry q (0..5) of a bond's rows
 inline int dof_of(const StaticBond &b, int q)
@@ -51,6 +52,7 @@ StaticSystem::StaticSystem(int ndisks_, std::vector<StaticBond> bonds_,
   for (int d = 0; d < ndof; d++)
     if (!std::isnan(imposed[d])) status[d] = IMPOSED;
   disk_gone.assign(ndisks, 0);
+  parent_bond.assign(ndisks, -1);
   closed.assign(nb, 0);
   bond_dropped.assign(nb, 0);
   bond_dirty.assign(nb, 0);
@@ -201,10 +203,13 @@ void StaticSystem::prune()
     if (disk_gone[k]) continue;
     if (degree[k] <= 1 && !held(k)) {
       disk_gone[k] = 1;
+      parent_bond[k] = -1;
+      drop_order.push_back(k);
       for (int c = 0; c < 3; c++) mark_dof(3 * k + c, DROPPED);
       for (int q = adjacency_start[k]; q < adjacency_start[k + 1]; q++) {
         const int b = adjacency[q];
         if (bond_dropped[b] || (snap_kn[b] <= 0.0 && snap_kt[b] <= 0.0)) continue;
+        parent_bond[k] = b;    // the one bond it hangs by
         bond_dropped[b] = 1;
         mark_bond(b);    // touches the neighbour
       }
@@ -214,6 +219,65 @@ void StaticSystem::prune()
       for (int c = 0; c < 3; c++)
         if (status[3 * k + c] != IMPOSED) mark_dof(3 * k + c, DROPPED);
     if (ktcount[k] == 0 && status[3 * k + 2] == FREE) mark_dof(3 * k + 2, DROPPED);
+  }
+}
+
+// a contact closes onto a dropped disk: it and the disks it hung from
+// carry load again, with the bonds they were dropped with
+void StaticSystem::revive(int k)
+{
+  std::vector<int> chain;
+  for (int q = k; q >= 0 && disk_gone[q];) {
+    chain.push_back(q);
+    disk_gone[q] = 0;
+    const int b = parent_bond[q];
+    q = b < 0 ? -1 : (bonds[b].a == q ? bonds[b].b : bonds[b].a);
+  }
+  for (int q : chain) {
+    for (int c = 0; c < 3; c++)
+      if (status[3 * q + c] != IMPOSED) mark_dof(3 * q + c, FREE);
+    for (int a = adjacency_start[q]; a < adjacency_start[q + 1]; a++) {
+      const int b = adjacency[a], o = bonds[b].a == q ? bonds[b].b : bonds[b].a;
+      if (!bond_dropped[b] || disk_gone[o]) continue;
+      bond_dropped[b] = 0;
+      mark_bond(b);
+    }
+    touched.push_back(q);
+  }
+  topology_dirty = true;
+}
+
+// a dropped disk carries no load: it follows the disk it hung from, so
+// that bond is unstrained (n.q = t.q = 0, its rotation that of the
+// neighbour); dropped in turn, so the neighbour has moved first
+void StaticSystem::follow_dropped()
+{
+  for (auto it = drop_order.rbegin(); it != drop_order.rend(); ++it) {
+    const int k = *it, b = parent_bond[k];
+    if (!disk_gone[k] || b < 0) continue;
+    const StaticBond &s = bonds[b];
+    const int j = s.a == k ? s.b : s.a, me = s.a == k ? 0 : 3;
+    const double th = u[3 * j + 2];
+    u[3 * k] = u[3 * j] - th * (xy[2 * k + 1] - xy[2 * j + 1]);
+    u[3 * k + 1] = u[3 * j + 1] + th * (xy[2 * k] - xy[2 * j]);
+    u[3 * k + 2] = th;
+    double rn = 0.0, rt = 0.0;
+    for (int q = 0; q < 6; q++) {
+      rn += s.n[q] * u[dof_of(s, q)];
+      rt += s.t[q] * u[dof_of(s, q)];
+    }
+    const double nx = s.n[me], ny = s.n[me + 1], tx = s.t[me], ty = s.t[me + 1];
+    const double det = nx * ty - ny * tx, nn = nx * nx + ny * ny;
+    double dx = 0.0, dy = 0.0;
+    if (s.kt > 0.0 && std::fabs(det) > 1e-12 * nn) {
+      dx = (-rn * ty + rt * ny) / det;
+      dy = (-rt * nx + rn * tx) / det;
+    } else if (nn > 0.0) {
+      dx = -rn * nx / nn;
+      dy = -rn * ny / nn;
+    }
+    u[3 * k] += dx;
+    u[3 * k + 1] += dy;
   }
 }
 
@@ -384,6 +448,7 @@ long StaticSystem::factorize_base(Eigen::VectorXd &b0)
   }
   Eigen::SparseMatrix<double> A(nrows, nrows);
   A.setFromTriplets(entries.begin(), entries.end());
+  base_diag = A.diagonal();
   entries.clear();
   entries.shrink_to_fit();
   count.factorizations++;
@@ -521,6 +586,17 @@ void StaticSystem::add_columns(const std::vector<Column> &added)
   for (Column c : added) {
     column_entries(c, rows, vals, c.pull);
     if (rows.empty()) continue;    // only held dofs: the free system does not see it
+    // columns of order one (W S W^T unchanged), so the pivot test of the
+    // update does not depend on the units: a bond's rows times sqrt|s|,
+    // a held dof's unit vector times the base's diagonal there
+    if (c.which == 2) {
+      vals[0] = std::sqrt(base_diag[rows[0]]);
+    } else {
+      const double f = std::sqrt(std::fabs(c.s));
+      for (double &v : vals) v *= f;
+      c.pull *= f;
+      c.s = c.s > 0.0 ? 1.0 : -1.0;
+    }
     kept.push_back(c);
     kept_rows.push_back(rows);
     kept_vals.push_back(vals);
@@ -619,6 +695,7 @@ void StaticSystem::displacements()
   }
   for (int dof = 0; dof < 3 * ndisks; dof++)
     u[dof] = status[dof] == IMPOSED ? imposed[dof] : (status[dof] == FREE ? x[row_of[dof]] : 0.0);
+  follow_dropped();
   for (int b = 0; b < (int) bonds.size(); b++) {
     const StaticBond &s = bonds[b];
     double mn = 0.0, mt = 0.0;
@@ -646,6 +723,9 @@ bool StaticSystem::settle_contacts()
     const double m = measure_n[b];
     if ((!closed[b] && m < -tol) || (closed[b] && m > tol)) {
       closed[b] = !closed[b];
+      if (closed[b])
+        for (int k : {bonds[b].a, bonds[b].b})
+          if (disk_gone[k]) revive(k);
       mark_bond(b);
       changed = true;
     }
@@ -655,15 +735,40 @@ bool StaticSystem::settle_contacts()
 
 const std::vector<double> &StaticSystem::solve()
 {
-  for (int iteration = 0; iteration < MAX_CONTACT_ITERATIONS; iteration++) {
-    sync();
-    displacements();
-    if (!settle_contacts()) return u;
-    topology_dirty = true;
-    count.contact_iterations++;
+  for (int pass = 0; pass < 2; pass++) {
+    int iteration = 0;
+    for (; iteration < MAX_CONTACT_ITERATIONS; iteration++) {
+      sync();
+      displacements();
+      if (!settle_contacts()) break;
+      topology_dirty = true;
+      count.contact_iterations++;
+    }
+    if (iteration == MAX_CONTACT_ITERATIONS)
+      throw std::runtime_error("the contacts of broken bonds do not settle (" +
+                               std::to_string(MAX_CONTACT_ITERATIONS) + " iterations)");
+    if (pass > 0 || !release_loaded_holds()) break;
   }
-  throw std::runtime_error("the contacts of broken bonds do not settle (" +
-                           std::to_string(MAX_CONTACT_ITERATIONS) + " iterations)");
+  return u;
+}
+
+// a mechanism held earlier that a closing contact or a joined piece now
+// loads is a mechanism no more: free it (the next factorisation holds it
+// again if it still is one)
+bool StaticSystem::release_loaded_holds()
+{
+  if (count.mechanisms == 0) return false;
+  const std::vector<double> f = nodal_forces();
+  double scale = 0.0;
+  for (int d = 0; d < 3 * ndisks; d++)
+    if (status[d] == IMPOSED) scale = std::max(scale, std::fabs(f[d]));
+  bool released = false;
+  for (int d = 0; d < 3 * ndisks; d++)
+    if (status[d] == MECHANISM && std::fabs(f[d]) > LOADED_HOLD * scale) {
+      mark_dof(d, FREE);
+      released = true;
+    }
+  return released;
 }
 
 std::vector<double> StaticSystem::nodal_forces() const

@@ -17,15 +17,18 @@
 
    Mechanisms are removed as they appear, so the matrix stays definite:
    a disk left with one bond (or none) carries no load and is dropped
-   with that bond; a disk whose bonds have no tangential stiffness
+   with that bond (it follows the disk it hung from, so that bond stays
+   unstrained; a contact closing onto it brings it back); a disk whose bonds have no tangential stiffness
    (nu = 1/3, or only contacts left) loses its rotation unknown; a piece
    of the lattice whose imposed displacements leave it free to move
    rigidly (a fragment, or one half of a body cut through) is held in the
    free rigid modes at one disk each ("gauges"), which moves it rigidly
    and changes no force. A mechanism that these miss (a rigid cluster
    hanging by one bond) carries no load either: after the start it is held
-   at the unknown where the factorisation breaks down; at the start it
-   raises StaticSingular, naming a disk of it.
+   at the unknown where the factorisation breaks down (and freed if it is
+   loaded later); at the start it raises StaticSingular, naming a disk of
+   it. The update's columns are scaled to order one and the factorisation
+   to a unit diagonal, so no pivot test depends on the units.
 
    Pure C++ and Eigen, no LAMMPS types.
 ------------------------------------------------------------------------- */
@@ -120,7 +123,8 @@ class StaticSystem {
     int bond;      // -1 for a dof column
     int which;     // 0: the bond's row n, 1: its row t, 2: a held dof
     int dof;
-    double s;      // the change of stiffness (infinite: a dof held at 0)
+    double s;      // the change of stiffness (infinite: a dof held at 0); +-1 once
+                   // the column is scaled to order one (add_columns)
     double pull;   // w . (imposed values) over the held unknowns it touches
   };
 
@@ -130,6 +134,8 @@ class StaticSystem {
   Options options;
   std::vector<char> status;          // per dof, now
   std::vector<char> disk_gone;       // per disk: dropped
+  std::vector<int> parent_bond;      // per dropped disk: the bond it hung by, or -1
+  std::vector<int> drop_order;       // the disks in the order they were dropped
   std::vector<char> closed;          // per bond: a contact that is closed
   std::vector<char> bond_dropped;    // per bond: removed with a dropped disk
   std::vector<int> adjacency_start, adjacency;    // the bonds of every disk
@@ -152,6 +158,7 @@ class StaticSystem {
   std::vector<int> dof_of_row;
   StaticFactor factor;
   Eigen::VectorXd y0;                // A^{-1} b0
+  Eigen::VectorXd base_diag;         // the diagonal of A
   std::vector<Column> columns;
   std::vector<std::vector<int>> bond_columns;    // per bond, its columns
   std::vector<int> dof_column;                   // per dof, its column or -1
@@ -169,6 +176,8 @@ class StaticSystem {
   void mark_dof(int d, char to);
   void refresh(int b);
   void prune();
+  void revive(int k);
+  void follow_dropped();
   bool connected(int a, int b);
   void update_rigid_modes();
   void fix_rigid_modes();
@@ -182,6 +191,7 @@ class StaticSystem {
                       double &imposed_part) const;
   void displacements();
   bool settle_contacts();
+  bool release_loaded_holds();
   int dof_of_mechanism();
   [[noreturn]] void singular(const std::string &why, int disk);
 };

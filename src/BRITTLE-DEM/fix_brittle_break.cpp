@@ -248,7 +248,7 @@ void FixBrittleBreak::count_slots(int k, double *counts)
     if (off) continue;    // neither intact nor broken: the user turned it off
     nbonds++;
     nbroken += broken;
-    if (tag[k] < p) counts[broken ? 1 : 0] += 1.0;
+    if (tag[k] < p || p == BrittleState::GONE_PARTNER) counts[broken ? 1 : 0] += 1.0;
   }
   if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
 }

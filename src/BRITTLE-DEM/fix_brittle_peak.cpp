@@ -52,10 +52,17 @@ void FixBrittlePeak::init()
     error->all(FLERR, "Fix brittle/peak: variable {} is not equal-style", name);
 }
 
-// the setup's value counts: a run that starts at its peak has it
+// the setup's value counts: a run that starts at its peak has it. Off a
+// multiple of N, the computes the variable uses are asked for the next one
 void FixBrittlePeak::setup(int)
 {
   if (update->ntimestep % nevery == 0) sample();
+  else modify->addstep_compute(next_sample());
+}
+
+bigint FixBrittlePeak::next_sample() const
+{
+  return (update->ntimestep / nevery + 1) * nevery;
 }
 
 void FixBrittlePeak::end_of_step()
@@ -67,7 +74,7 @@ void FixBrittlePeak::sample()
 {
   modify->clearstep_compute();
   last = input->variable->compute_equal(ivariable);
-  modify->addstep_compute(update->ntimestep + nevery);
+  modify->addstep_compute(next_sample());
   if (!std::isfinite(last))
     error->all(FLERR, "Fix brittle/peak: variable {} is {} at step {}", name, last,
                update->ntimestep);

@@ -42,6 +42,7 @@ class FixBrittlePeak : public Fix {
   int sampled;           // 1 once a value was taken
 
   void sample();
+  bigint next_sample() const;    // the next step that is a multiple of N
 };
 
 }    // namespace LAMMPS_NS

@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "bond_brittle.h"
 #include "brittle_contact_law.h"
+#include "brittle_id_lookup.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -56,7 +57,10 @@ void FixBrittleRotation::allocate_ids(int nmax)
    after an init (at which record_ids ran) and an exchange (which carried
    the records along). An atom whose ID differs from its record therefore
    shows a renumbering, and its m-th bond partner's new ID is bond_atom[m]
-   where the record holds the old one.
+   where the record holds the old one. A slot whose partner is no longer
+   bonded (a broken bond dropped from the topology) learns the partner's
+   new ID from the rank that owns it; a partner that was deleted leaves
+   GONE_PARTNER, which no atom ID matches.
 ------------------------------------------------------------------------- */
 
 bigint FixBrittleRotation::rekey_state()
@@ -66,27 +70,32 @@ bigint FixBrittleRotation::rekey_state()
   for (int i = 0; i < atom->nlocal; i++) changed += seen_tag[i] != 0 && seen_tag[i] != tag[i];
   MPI_Allreduce(&changed, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (all == 0 || !state.bind(lmp)) return all;
-  std::vector<tagint> renamed(state.nslots);
+  std::vector<Rename> renames, unbonded;
   for (int i = 0; i < atom->nlocal; i++) {
     if (seen_tag[i] == 0) continue;
     const int n = std::min(atom->num_bond[i], width);
-    // every slot's new partner first, then all at once: a new ID may be
-    // another slot's old one
     for (int s = 0; s < state.nslots; s++) {
-      renamed[s] = 0;
       const tagint old = state.partner(i, s);
-      for (int m = 0; m < n && old != 0 && !renamed[s]; m++)
-        if (seen_partners[i][m] == old) renamed[s] = atom->bond_atom[i][m];
+      if (old <= 0) continue;
+      tagint to = 0;
+      for (int m = 0; m < n && !to; m++)
+        if (seen_partners[i][m] == old) to = atom->bond_atom[i][m];
+      (to ? renames : unbonded).push_back({i, s, to});
     }
-    // a0 is the direction from the bond's smaller ID: turn it by pi where
-    // the new IDs order the two ends the other way
-    const tagint was = seen_tag[i], now = atom->tag[i];
-    for (int s = 0; s < state.nslots; s++) {
-      if (!renamed[s]) continue;
-      if ((was < state.partner(i, s)) != (now < renamed[s]))
-        state.set_a0(i, s, state.a0(i, s) + BrittleDEM::PI);
-      state.set_partner(i, s, renamed[s]);
-    }
+  }
+  std::vector<tagint> asked;
+  for (const Rename &r : unbonded) asked.push_back(state.partner(r.i, r.s));
+  const std::vector<tagint> now_id = lookup_owned_atoms(lmp, asked, seen_tag, atom->tag);
+  for (size_t q = 0; q < unbonded.size(); q++) unbonded[q].to = now_id[q];
+  renames.insert(renames.end(), unbonded.begin(), unbonded.end());
+  // every slot's new partner first (above), then all at once: a new ID may
+  // be another slot's old one. a0 is the direction from the bond's smaller
+  // ID: turn it by pi where the new IDs order the two ends the other way
+  for (const Rename &r : renames) {
+    const tagint was = seen_tag[r.i], now = tag[r.i], old = state.partner(r.i, r.s);
+    if (r.to > 0 && (was < old) != (now < r.to))
+      state.set_a0(r.i, r.s, state.a0(r.i, r.s) + BrittleDEM::PI);
+    state.set_partner(r.i, r.s, r.to > 0 ? r.to : BrittleState::GONE_PARTNER);
   }
   if (comm->me == 0)
     utils::logmesg(lmp, "Bond brittle: atom IDs were reset ({} atoms renumbered): the lattice "

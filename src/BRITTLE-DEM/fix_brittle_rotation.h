@@ -24,6 +24,8 @@ FixStyle(BRITTLE/ROTATION,FixBrittleRotation);
 #include "brittle_state.h"
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixBrittleRotation : public Fix {
@@ -60,6 +62,10 @@ class FixBrittleRotation : public Fix {
   void record_ids();
 
  private:
+  struct Rename {    // slot s of atom i gets partner ID "to"
+    int i, s;
+    tagint to;
+  };
   BrittleState state;
   class BondBrittle *bond;    // the bond style, set at init
   int width;                  // partners remembered per atom
