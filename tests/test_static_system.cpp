@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -251,7 +252,13 @@ std::vector<double> forces_by_enumeration(const Lattice &L, const std::vector<in
       if (set >> c & 1) bonds[contacts[c]].kt = 0.0;
       else bonds[contacts[c]].kind = StaticBond::OPEN;
     }
-    StaticSystem sys(L.n(), bonds, imposed, L.xy);
+    std::unique_ptr<StaticSystem> made;
+    try {
+      made.reset(new StaticSystem(L.n(), bonds, imposed, L.xy));
+    } catch (const StaticSingular &) {
+      continue;    // a mechanism: not this set
+    }
+    StaticSystem &sys = *made;
     const double scale = max_abs(sys.solve());
     bool consistent = true;
     for (int c = 0; c < n; c++) {
@@ -320,6 +327,52 @@ TEST(StaticSystem, AContactClosingOntoADroppedDiskRevivesIt)
   EXPECT_EQ(closed, expected_closed);
   EXPECT_GT(carried, 1e-3 * max_abs(fe));
   EXPECT_LT(d / max_abs(fe), 1e-11);
+}
+
+// central forces (nu = 1/3): a triangle of disks left joined to the body
+// at one disk turns freely about it, a mechanism held where the
+// factorisation breaks down; squeezed, contacts close onto it and it is
+// loaded: the hold is freed, and the forces are the exact ones
+TEST(StaticSystem, AHeldMechanismIsFreedWhenContactsLoadIt)
+{
+  const int nx = 9, ny = 9, a = 4 * nx + 4, b = a + 1, c = 5 * nx + 4;    // c above, between a and b
+  const Lattice L = hex_patch(nx, ny, 0.0);
+  std::vector<double> imposed(3 * L.n(), NaN);
+  for (int i = 0; i < nx; i++) {
+    imposed[3 * i] = imposed[3 * i + 1] = 0.0;
+    imposed[3 * ((ny - 1) * nx + i)] = 0.2;
+    imposed[3 * ((ny - 1) * nx + i) + 1] = -1.0;
+  }
+  auto in = [&](int k, int x, int y) { return k == x || k == y; };
+  std::vector<int> contacts;
+  for (int q = 0; q < (int) L.bonds.size(); q++) {
+    const StaticBond &s = L.bonds[q];
+    const bool kept = (in(s.a, a, b) && in(s.b, a, b)) || (in(s.a, a, c) && in(s.b, a, c)) ||
+        (in(s.a, b, c) && in(s.b, b, c));
+    if (!kept && (s.a == b || s.b == b || s.a == c || s.b == c)) contacts.push_back(q);
+  }
+  StaticSystem open(L.n(), L.bonds, imposed, L.xy), grown(L.n(), L.bonds, imposed, L.xy);
+  open.solve();
+  grown.solve();
+  for (int q : contacts) {
+    open.break_bond(q, false);
+    grown.break_bond(q, true);
+  }
+  open.solve();
+  const std::vector<double> fg = (grown.solve(), grown.nodal_forces());
+  int closed_set = 0;
+  const std::vector<double> fe = forces_by_enumeration(L, contacts, imposed, closed_set);
+  ASSERT_FALSE(fe.empty()) << "no consistent set of contacts";
+  double d = 0.0;
+  for (size_t q = 0; q < fg.size(); q++) d = std::max(d, std::fabs(fg[q] - fe[q]));
+  int closed = 0;
+  for (int q : contacts) closed += grown.contact_closed(q);
+  std::printf("%zu bonds cut around a triangle: open, %ld mechanism holds; with contacts %d "
+              "closed, forces differ from the exact solution by %.2e\n",
+              contacts.size(), open.counters().mechanisms, closed, d / max_abs(fe));
+  EXPECT_GT(open.counters().mechanisms, 0);
+  EXPECT_GT(closed, 0);
+  EXPECT_LT(d / max_abs(fe), 1e-10);
 }
 
 // ruptures in any order, with contacts, under shear and compression: the
