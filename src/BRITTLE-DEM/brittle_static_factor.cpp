@@ -77,18 +77,19 @@ struct StaticFactor::Impl {
       ldlt.compute(A);
       ldlt.setShift(0.0);
       if (ldlt.info() != Eigen::Success) return -2;
-      return breakdown_row();
+      return smallest_pivot_row(true);
     }
-    return breakdown_row();
+    return smallest_pivot_row(false);
   }
-  // the row of A with the smallest pivot, if it is a zero against the largest
-  long breakdown_row() const
+  // the row of A with the smallest pivot: if it is a zero against the
+  // largest, or always when the matrix is known to be singular; else -1
+  long smallest_pivot_row(bool singular) const
   {
     const Eigen::VectorXd d = ldlt.vectorD();
     if (d.size() == 0) return -1;
     Eigen::Index low = 0;
     const double smallest = d.minCoeff(&low), largest = d.cwiseAbs().maxCoeff();
-    if (smallest > SINGULAR_PIVOT * largest) return -1;
+    if (!singular && smallest > SINGULAR_PIVOT * largest) return -1;
     return ldlt.permutationPinv().indices()(low);    // the permuted row back to a row of A
   }
   Eigen::MatrixXd solve_scaled(const Eigen::MatrixXd &B) const { return ldlt.solve(B); }
