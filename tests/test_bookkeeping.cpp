@@ -77,14 +77,20 @@ long broken_in_topology(LammpsSession &s)
 struct Outcome {
   double ebond, ke, broken, intact;
 };
-Outcome cracked_patch(bool delete_corner, bool reset_ids)
+// a 10 x 6 periodic patch with a pre-crack along y = 5.1
+void precracked_patch(LammpsSession &s)
 {
-  LammpsSession s;
   LatticeSpec spec;
   spec.nx = 10;
   spec.ny = 6;
   s.cmd(lattice_deck(spec));
   s.cmd("run 0\nbrittle/crack 1.2 5.1 7.3 5.1");
+}
+
+Outcome cracked_patch(bool delete_corner, bool reset_ids)
+{
+  LammpsSession s;
+  precracked_patch(s);
   if (delete_corner)
     s.cmd("region corner block INF 2.5 INF 3.0 INF INF\ndelete_atoms region corner bond yes");
   if (reset_ids) s.cmd("reset_atom_ids");
@@ -195,11 +201,8 @@ DroppedSlots dropped_slots(LammpsSession &s)
 DroppedSlots after_deletions(bool reset_ids)
 {
   LammpsSession s;
-  LatticeSpec spec;
-  spec.nx = 10;
-  spec.ny = 6;
-  s.cmd(lattice_deck(spec));
-  s.cmd("run 0\nbrittle/crack 1.2 5.1 7.3 5.1\nfix break all brittle/break 1 kic 100\nrun 0");
+  precracked_patch(s);
+  s.cmd("fix break all brittle/break 1 kic 100\nrun 0");
   const double cut = value(s, "f_break[2]");
   s.cmd("region band block INF INF 4.0 5.8 INF INF units box\ngroup band region band\n"
         "delete_bonds band multi remove\nrun 0");
