@@ -148,6 +148,11 @@ target_link_libraries(test_pair_criterion PRIVATE brittledem GTest::gtest GTest:
 target_compile_options(test_pair_criterion PRIVATE -Wall -Wextra)
 add_test(NAME pair_criterion COMMAND test_pair_criterion)
 
+add_executable(test_disk_pairs test_disk_pairs.cpp)
+target_link_libraries(test_disk_pairs PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_disk_pairs PRIVATE -Wall -Wextra)
+add_test(NAME disk_pairs COMMAND test_disk_pairs)
+
 brittle_gtest(test_fix_brittle_break)
 add_test(NAME fix_brittle_break COMMAND test_fix_brittle_break)
 bad_input(break_needs_kic "-var;fixbreak;fix b all brittle/break 1" "ERROR: Illegal fix brittle/break command")

@@ -271,8 +271,18 @@ def test_beam_tips(launcher, src):
                     ok = m is not None and abs(float(m.group(1)) - x) < 1e-9 and abs(float(m.group(3)) - y) < 1e-9
                     check(ok, f"L/d {L} phi {phi} lean {lean}: deck {m.groups() if m else None}, "
                               f"solver x_c {x:.6f} y_tip {y:.6f}")
+        # any other angle: the crack line x = 0.3 L up to the tip (0.3 L, 0.5 L), the
+        # centroid of a lattice triangle (in.beam's general conventions)
+        for L in (22, 44):
+            for phi in ("PI/24", "0.3"):
+                out = lmp(launcher, deck, d, ("Ld", L), ("phi", phi), ("guard", 0), ("ramp", 1e-9),
+                          ("kinktool", "no"), ("dump", "no"), screen=True)
+                m = pat.search(out)
+                ok = m is not None and abs(float(m.group(1)) - 0.3 * L) < 1e-9 and \
+                    abs(float(m.group(3)) - 0.5 * L) < 1e-9 and int(out.split("brittle/crack: ")[1].split()[0]) > 0
+                check(ok, f"L/d {L} phi {phi}: crack {m.groups() if m else None}, want x_c {0.3 * L:g} y_tip {0.5 * L:g}")
         # bad values stop the deck with its own message, naming the variable
-        for name, bad in (("ramp", 0), ("transits", -1), ("visc", -0.1), ("lean", "up"), ("phi", 0.3),
+        for name, bad in (("ramp", 0), ("transits", -1), ("visc", -0.1), ("lean", "up"),
                           ("mode", "fast")):
             p = subprocess.run([launcher, "-in", deck, "-log", "none", "-var", name, str(bad)], cwd=d,
                                capture_output=True, text=True)

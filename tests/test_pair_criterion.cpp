@@ -102,3 +102,41 @@ TEST(PairCriterion, PatchTestReturnsTheContinuumPrincipalStresses)
       EXPECT_LT(worst, 1e-9);
     }
 }
+
+// The Cartesian tensor of every pair (the mean a tip pair reads, pairs tip)
+// is the continuum stress, and reading it across any pair's line returns
+// that pair's own s_I: at every angle, for random homogeneous strains.
+TEST(PairCriterion, PairTensorIsTheContinuumStressAndReadsBackEveryPair)
+{
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double E = 3.0e10, d = 1.0e-3, h = 2.0e-3, eps = 1e-4;
+  double worst = 0.0;
+  for (double phi : {0.0, 0.1, PI / 12.0, PI / 6.0, 1.0})
+    for (double nu : {-0.5, 1.0 / 7.0, 1.0 / 3.0})
+      for (int r = 0; r < 50; r++) {
+        const Strain s{eps * u(rng), eps * u(rng), eps * u(rng)};
+        const double f = E / (1.0 - nu * nu);
+        const double sxx = f * (s.xx + nu * s.yy), syy = f * (s.yy + nu * s.xx),
+                     sxy = E / (1.0 + nu) * s.xy;
+        const double scale = std::hypot(sxx, syy, sxy);
+        BondSample b[6];
+        lattice_bonds(phi, s, E, nu, d, h, b);
+        for (int k = 0; k < 6; k++) {
+          const PairStress p = pair_stress(b[k], b[(k + 1) % 6], d, h, E, nu);
+          const StressTensor t = stress_tensor(p);
+          worst = std::max({worst, std::fabs(t.xx - sxx) / scale, std::fabs(t.yy - syy) / scale,
+                            std::fabs(t.xy - sxy) / scale});
+          for (int q = 0; q < 6; q++) {
+            const PairStress o = pair_stress(b[q], b[(q + 1) % 6], d, h, E, nu);
+            const PairStress back = stress_across(t, o.nx, o.ny, std::sqrt(0.5 * PI * d));
+            worst = std::max({worst, std::fabs(back.s_I - o.s_I) / scale,
+                              std::fabs(back.s_n - o.s_n) / scale,
+                              std::fabs(back.s_t - o.s_t) / scale,
+                              std::fabs(back.K_tt - o.K_tt) / (scale * std::sqrt(d))});
+          }
+        }
+      }
+  std::printf("max relative error of the pair tensor and of reading it back %.2e\n", worst);
+  EXPECT_LT(worst, 1e-9);
+}

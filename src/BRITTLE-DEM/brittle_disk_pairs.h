@@ -13,6 +13,7 @@
 #define BRITTLE_DISK_PAIRS_H
 
 #include "brittle_contact_law.h"
+#include "brittle_pair_criterion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,14 +47,23 @@ template <class Bond> double gap_between(const Bond &a, const Bond &b)
   return gap < 0.0 ? gap + 2.0 * PI : gap;
 }
 
+// Which pairs the criterion evaluates (keyword pairs of fix brittle/break).
+// INTACT: pairs of two intact bonds (the paper's convention). ANY: also a
+// pair with one broken bond, from the bonds' own forces. TIP: also a pair
+// with one broken bond, from the mean stress of the disk's intact pairs:
+// the crack has entered the pair's triangle through the broken bond, and the
+// pair stands for the segment that continues it across the intact one.
+enum class PairSet { INTACT, ANY, TIP };
+
 // For every pair the criterion evaluates, visit(i, j, c, o): i and j the
 // pair's bonds (j counter-clockwise from i), c the one that breaks when the
-// pair reaches K_IC and o the other (indices into bonds). intact_only: a
-// pair with a broken bond is skipped (pairs intact); else only a pair of
-// two broken bonds is. tag_of(bond index) gives the partner's atom ID.
+// pair reaches K_IC and o the other (indices into bonds). A pair of two
+// broken bonds is never evaluated. tag_of(bond index) gives the partner's
+// atom ID.
 template <class Bond, class TagOf, class Visit>
-void for_each_pair(const Bond *bonds, int n, bool intact_only, TagOf tag_of, Visit visit)
+void for_each_pair(const Bond *bonds, int n, PairSet set, TagOf tag_of, Visit visit)
 {
+  const bool intact_only = set == PairSet::INTACT;
   if (n < 2) return;
   int order[MAX_DISK_BONDS];
   const int nb = sort_by_angle(bonds, n, order);
@@ -68,6 +78,44 @@ void for_each_pair(const Bond *bonds, int n, bool intact_only, TagOf tag_of, Vis
         bj.broken || (!bi.broken && (bi.N > bj.N || (bi.N == bj.N && tag_of(i) < tag_of(j))));
     visit(i, j, i_first ? i : j, i_first ? j : i);
   }
+}
+
+// The stress of every pair the criterion evaluates: visit(i, j, c, o, p),
+// as for_each_pair, with p the pair's stress. sample(q) is bond q as a
+// BondSample, constants(c) the PairConstants of the pair whose breaking bond
+// is c. With PairSet::TIP a pair with a broken bond reads the mean tensor of
+// the disk's intact pairs across its own line (stress_across); a disk with
+// no intact pair has no tip pair.
+template <class Bond, class TagOf, class Sample, class Constants, class Visit>
+void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, Sample sample,
+                          Constants constants, Visit visit)
+{
+  StressTensor mean{0.0, 0.0, 0.0};
+  int intact = 0;
+  if (set == PairSet::TIP)
+    for_each_pair(bonds, n, PairSet::INTACT, tag_of, [&](int i, int j, int c, int) {
+      const StressTensor t = stress_tensor(pair_stress(sample(i), sample(j), constants(c)));
+      mean.xx += t.xx;
+      mean.yy += t.yy;
+      mean.xy += t.xy;
+      intact++;
+    });
+  if (intact > 0) {
+    mean.xx /= intact;
+    mean.yy /= intact;
+    mean.xy /= intact;
+  }
+  for_each_pair(bonds, n, set, tag_of, [&](int i, int j, int c, int o) {
+    if (set == PairSet::TIP && (bonds[i].broken || bonds[j].broken)) {
+      if (intact == 0) return;
+      constexpr double INV_SQRT3 = 1.0 / SQRT3;
+      const double nx = (bonds[i].ex + bonds[j].ex) * INV_SQRT3;
+      const double ny = (bonds[i].ey + bonds[j].ey) * INV_SQRT3;
+      visit(i, j, c, o, stress_across(mean, nx, ny, constants(c).k_factor));
+    } else {
+      visit(i, j, c, o, pair_stress(sample(i), sample(j), constants(c)));
+    }
+  });
 }
 
 }    // namespace BrittleDEM

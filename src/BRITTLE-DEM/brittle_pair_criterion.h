@@ -84,6 +84,42 @@ inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, double
   return pair_stress(ki, kj, pair_constants(d, h, E, nu));
 }
 
+// A pair's mean stress as a Cartesian tensor: s_nn = s_n, s_nt = s_t,
+// s_tt = S - s_n in the frame n, t = rot90(n).
+struct StressTensor {
+  double xx, yy, xy;
+};
+
+inline StressTensor stress_tensor(const PairStress &p)
+{
+  const double nn = p.s_n, tt = p.s_I + p.s_II - p.s_n, nt = p.s_t;
+  const double cc = p.nx * p.nx, ss = p.ny * p.ny, cs = p.nx * p.ny;
+  return {nn * cc + tt * ss - 2.0 * nt * cs, nn * ss + tt * cc + 2.0 * nt * cs,
+          (nn - tt) * cs + nt * (cc - ss)};
+}
+
+// The stress s read across a lattice line of normal (nx, ny), as a pair
+// with that bisector reads it: the tractions on the line, and s_I, the
+// principal stress whose axis lies within 45 degrees of n. Strains are not
+// known here (e_nn = e_tt = 0).
+inline PairStress stress_across(const StressTensor &s, double nx, double ny, double k_factor)
+{
+  PairStress p{};
+  p.nx = nx;
+  p.ny = ny;
+  p.s_n = s.xx * nx * nx + s.yy * ny * ny + 2.0 * s.xy * nx * ny;
+  p.s_t = (s.yy - s.xx) * nx * ny + s.xy * (nx * nx - ny * ny);
+  const double S = s.xx + s.yy;
+  const double A = S - 2.0 * p.s_n;
+  const double tie = 1e-13 * (std::fabs(S) + std::fabs(p.s_n) + std::fabs(p.s_t));
+  const double radius = std::sqrt(0.25 * A * A + p.s_t * p.s_t);
+  p.A = std::fabs(A) <= tie ? 0.0 : A;
+  p.s_I = 0.5 * S + (p.A > 0.0 ? -radius : radius);
+  p.s_II = S - p.s_I;
+  p.K_tt = p.s_I * k_factor;
+  return p;
+}
+
 // The principal axis of s_I, from the bisector n towards t (|beta| <= pi/4).
 inline double principal_angle(const PairStress &p)
 {

@@ -161,20 +161,23 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
     PairConstants pc{};
     int cached_type = -1;
     double cached_h = -1.0;
-    for_each_pair(mine.data(), (int) mine.size(), fix->intact_pairs(), tag_of,
-                  [&](int i, int j, int c, int o) {
-                    const BondBrittle::DiskBond &bc = mine[c];
-                    if (bc.type != cached_type || bc.h != cached_h) {
-                      pc = pair_constants(d, bc.h, bond->youngs_modulus(bc.type),
-                                          bond->poisson_ratio(bc.type));
-                      cached_type = bc.type;
-                      cached_h = bc.h;
-                    }
-                    const double K1 = pair_stress(sample(mine[i]), sample(mine[j]), pc).K_tt;
-                    const double kic = fix->toughness(bc.type);
-                    ratio_unit[k] = std::max(ratio_unit[k], K1 / kic);
-                    if (K1 > 0.0) found.push_back({kic / K1, K1, which[c], k, mine[o].partner});
-                    top = std::max(top, K1);
+    auto sample_of = [&](int q) { return sample(mine[q]); };
+    auto constants_of = [&](int c) -> const PairConstants & {
+      const BondBrittle::DiskBond &bc = mine[c];
+      if (bc.type != cached_type || bc.h != cached_h) {
+        pc = pair_constants(d, bc.h, bond->youngs_modulus(bc.type), bond->poisson_ratio(bc.type));
+        cached_type = bc.type;
+        cached_h = bc.h;
+      }
+      return pc;
+    };
+    for_each_pair_stress(mine.data(), (int) mine.size(), fix->pair_set(), tag_of, sample_of,
+                         constants_of, [&](int, int, int c, int o, const PairStress &p) {
+                           const double K1 = p.K_tt;
+                           const double kic = fix->toughness(mine[c].type);
+                           ratio_unit[k] = std::max(ratio_unit[k], K1 / kic);
+                           if (K1 > 0.0) found.push_back({kic / K1, K1, which[c], k, mine[o].partner});
+                           top = std::max(top, K1);
                   });
   }
   // a K_tt this far below the first solve's largest is round-off: a body

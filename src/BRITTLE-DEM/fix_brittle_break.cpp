@@ -36,11 +36,11 @@ BondSample sample(const BondBrittle::DiskBond &b)
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
-       [contact yes|no] [pairs intact|any] [file FILE] [file/mode auto|new|continue]
+       [contact yes|no] [pairs intact|any|tip] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), intact_pairs_only(1),
+    Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::INTACT),
     file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
     peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
 {
@@ -104,9 +104,11 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "pairs") {
       need(1);
-      if (strcmp(arg[iarg + 1], "intact") == 0) intact_pairs_only = 1;
-      else if (strcmp(arg[iarg + 1], "any") == 0) intact_pairs_only = 0;
-      else error->all(FLERR, "Fix brittle/break: pairs must be intact or any, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "intact") == 0) pairs = PairSet::INTACT;
+      else if (strcmp(arg[iarg + 1], "any") == 0) pairs = PairSet::ANY;
+      else if (strcmp(arg[iarg + 1], "tip") == 0) pairs = PairSet::TIP;
+      else
+        error->all(FLERR, "Fix brittle/break: pairs must be intact, any or tip, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "file") {
       need(1);
@@ -292,7 +294,7 @@ void FixBrittleBreak::warn_about_lattice()
         overlap_id = tag[k];
       }
     bool paired[MAX_DISK_BONDS] = {false};
-    for_each_pair(bonds, n, intact_pairs_only, [&](int q) { return tag[bonds[q].partner]; },
+    for_each_pair(bonds, n, pairs, [&](int q) { return tag[bonds[q].partner]; },
                   [&](int i, int j, int, int) { paired[i] = paired[j] = true; });
     for (int q = 0; q < std::min(n, MAX_DISK_BONDS); q++)
       if (!paired[q] && !bonds[q].broken) {
@@ -376,8 +378,9 @@ void FixBrittleBreak::check(bool allow_break)
     if (!(mask[k] & groupbit) || n < 2) continue;
 
     auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
-    for_each_pair(bonds, n, intact_pairs_only, tag_of, [&](int i, int j, int ci, int oi) {
-      const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
+    auto sample_of = [&](int q) { return sample(bonds[q]); };
+    auto constants_of = [&](int ci) -> const PairConstants & {
+      const BondBrittle::DiskBond &c = bonds[ci];
       if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
         constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
                                    bond->poisson_ratio(c.type));
@@ -386,7 +389,12 @@ void FixBrittleBreak::check(bool allow_break)
         cached_h = c.h;
         cached_disk = k;
       }
-      const PairStress p = pair_stress(sample(bonds[i]), sample(bonds[j]), constants);
+      return constants;
+    };
+    for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int, int, int ci, int oi,
+                                                                              const PairStress &p) {
+      const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
+      constants_of(ci);    // inv_kic of this pair's bond type
       const double ratio = p.K_tt * inv_kic;
       peratom[k][0] = std::max(peratom[k][0], ratio);
       counts[2] = std::max(counts[2], ratio);

@@ -14,6 +14,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #ifndef LMP_FIX_BRITTLE_BREAK_H
 #define LMP_FIX_BRITTLE_BREAK_H
 
+#include "brittle_disk_pairs.h"
 #include "brittle_state.h"
 #include "fix.h"
 
@@ -57,7 +58,7 @@ class FixBrittleBreak : public Fix {
   // without lattice_factor), set at init
   double toughness(int type) const { return kic_eff[type]; }
   bool breaks_worst_only() const { return rule == WORST; }
-  bool intact_pairs() const { return intact_pairs_only; }
+  BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
   // break these bonds now (the same list on every rank): flags, records,
   // counters and released energy, as a check that found them would
@@ -75,7 +76,7 @@ class FixBrittleBreak : public Fix {
   double factor_value;   // lattice_factor VALUE; 1: none; 0: auto (alpha of each type's nu)
   Rule rule;
   int contact;
-  int intact_pairs_only;    // pairs with a broken bond are skipped (MODEL convention)
+  BrittleDEM::PairSet pairs;    // the pairs evaluated (keyword pairs)
   FileMode file_mode;
   bool restarted;         // the fix's state came from a restart file
   bool lattice_checked;   // warn_about_lattice() has run

@@ -1,0 +1,262 @@
+#!/usr/bin/python3
+"""Orientation study (issue 14): strength and crack path against the lattice angle.
+
+Runs the panel (MT and DENT, a/L = 4/22) and beam decks with the exact
+quasi-static solver (brittle/quasistatic) at phi = k pi/24, k = 0..4, for
+each criterion variant (fix brittle/break pairs intact = the paper's, tip),
+and writes one JSON line per run to benchmarks/results/orientation/runs.jsonl
+(runs already there are skipped, so an interrupted study resumes). Then
+`report` prints the tables and draws orientation.png.
+
+    /usr/bin/python3 benchmarks/orientation.py run [--jobs 2] [--sizes 44 88 176]
+    /usr/bin/python3 benchmarks/orientation.py report
+
+Per run: the peak Sigma_max sqrt(L)/K_IC (panels) or P_max/P_ref (beam), the
+value at the first rupture, their ratio (1: no arrest), the error against
+LEFM; panels: the largest distance of a rupture from the crack line over
+growth of 0.25 L beyond each tip (mode-I path, in d); beam: the kink over
+0.15 L (python/crack_path.py) against the MTS -41.4 deg.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "benchmarks", "results", "orientation")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweep import load_runs    # noqa: E402
+
+ANGLES = [("0", 0), ("PI/24", 1), ("PI/12", 2), ("PI/8", 3), ("PI/6", 4)]
+PAIRS = ["intact", "tip"]
+MTS_KINK = -41.4
+DECKS = {"mt": "examples/tension-panel/in.panel", "dent": "examples/tension-panel/in.panel",
+         "beam": "examples/beam/in.beam"}
+
+
+def key(scene, Ld, phi, pairs):
+    return f"{scene}-Ld{Ld}-phi{phi}-pairs{pairs}".replace("/", "_")
+
+
+def cases(sizes):
+    for Ld in sizes:
+        for scene in ("mt", "dent", "beam"):
+            for phi, _ in ANGLES:
+                for pairs in PAIRS:
+                    yield scene, Ld, phi, pairs
+
+
+def deck_vars(scene, Ld, phi, pairs, tmp):
+    v = {"solver": "quasistatic", "Ld": Ld, "phi": phi, "pairs": pairs}
+    if scene == "beam":
+        v.update(rule="worst", contact="no", crackcontact="no", nmax=90, stop=1.0,
+                 kinkfile=os.path.join(tmp, "kink.inc"), pathfile=os.path.join(tmp, "path.json"),
+                 series=os.path.join(tmp, "series.txt"))
+    else:
+        # the whole crack path at L/d <= 88; the strength alone beyond
+        v.update(scene=scene, aL="4/22", drop=0.9 if Ld > 88 else 0.1)
+    return v
+
+
+def run_one(launcher, scene, Ld, phi, pairs, workdir):
+    tmp = tempfile.mkdtemp(dir=workdir)
+    result = os.path.join(tmp, "result.json")
+    ruptures = os.path.join(tmp, "ruptures.txt")
+    deck = os.path.join(ROOT, DECKS[scene])
+    v = deck_vars(scene, Ld, phi, pairs, tmp)
+    v.update(result=result, ruptures=ruptures)
+    cmd = [launcher, "-in", deck, "-log", os.path.join(tmp, "log.lammps"), "-screen", "none"]
+    for name, value in v.items():
+        cmd += ["-var", name, str(value)]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=os.path.dirname(deck), capture_output=True, text=True, env=env)
+    if p.returncode != 0 or not os.path.exists(result):
+        log = open(os.path.join(tmp, "log.lammps")).read()[-2000:] if os.path.exists(
+            os.path.join(tmp, "log.lammps")) else p.stdout[-2000:]
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{log}")
+    with open(result) as f:
+        line = json.loads(f.read().strip().splitlines()[-1])
+    line.update(key=key(scene, Ld, phi, pairs), scene=scene, phi_name=phi, pairs=pairs,
+                wall_s=round(time.time() - t0, 2))
+    if scene != "beam":
+        line["path_dev_d"] = panel_path_deviation(ruptures, os.path.join(tmp, "log.lammps"), scene,
+                                                  Ld)
+    return line
+
+
+def panel_path_deviation(ruptures, log, scene, Ld):
+    """Largest distance (in d) of a rupture midpoint from the crack line, over the
+    ruptures within 0.25 L of growth beyond a tip; None if the crack grew less."""
+    yc, cracks = None, []
+    with open(log) as f:
+        for line in f:
+            w = line.split()
+            if len(w) >= 5 and w[0] == "brittle/crack" and "$" not in line and "\"" not in line:
+                cracks.append((float(w[1]), float(w[3])))
+                yc = float(w[2])
+    if scene == "mt" and len(cracks) == 1:
+        xl, xr = cracks[0]
+    elif scene == "dent" and len(cracks) == 2:
+        xl, xr = cracks[0][1], cracks[1][0]
+    else:
+        return None
+    if yc is None:
+        return None
+    L = float(Ld)
+    rows = []
+    with open(ruptures) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                w = line.split()
+                rows.append((float(w[3]), float(w[4])))
+    worst, reach = 0.0, [0.0, 0.0]
+    for x, y in rows:
+        # growth beyond the tips: mt grows outwards from xl, xr; dent inwards
+        beyond = (xl - x, x - xr) if scene == "mt" else (x - xl, xr - x)
+        for side in (0, 1):
+            if 0.0 < beyond[side] <= 0.25 * L:
+                worst = max(worst, abs(y - yc))
+                reach[side] = max(reach[side], beyond[side])
+    if min(reach) < 0.2 * L:
+        return None    # the crack did not grow far enough on both sides
+    return round(worst, 4)
+
+
+def measure(args):
+    os.makedirs(RESULTS, exist_ok=True)
+    path = os.path.join(RESULTS, "runs.jsonl")
+    have = load_runs(path)
+    todo = [c for c in cases(args.sizes) if key(*c) not in have]
+    print(f"{len(todo)} runs to do, {args.jobs} at a time", flush=True)
+    lock = threading.Lock()
+    with tempfile.TemporaryDirectory() as tmp, cf.ThreadPoolExecutor(args.jobs) as pool, \
+            open(path, "a") as out:
+        futs = {pool.submit(run_one, args.launcher, *c, tmp): c for c in todo}
+        for n, fut in enumerate(cf.as_completed(futs), 1):
+            try:
+                line = fut.result()
+            except RuntimeError as e:
+                print(f"[{n}/{len(todo)}] {key(*futs[fut])}: FAILED\n{e}", flush=True)
+                continue
+            with lock:
+                out.write(json.dumps(line) + "\n")
+                out.flush()
+            print(f"[{n}/{len(todo)}] {line['key']}: {summary(line)} ({line['wall_s']} s)", flush=True)
+
+
+def summary(r):
+    if r["scene"] == "beam":
+        return (f"P_max/P_ref {r['ratio']:.4f}, first {r['ratio_first']:.4f}, "
+                f"kink {r['kink_deg']} deg")
+    return (f"Sigma_max {r['value']:.4f} (LEFM {r['reference']:.4f}, {100 * r['error']:+.1f}%), "
+            f"peak/first {r['value'] / r['value_first']:.4f}, path {r.get('path_dev_d')} d")
+
+
+def report(args):
+    runs = load_runs(os.path.join(RESULTS, "runs.jsonl"))
+    sizes = sorted({int(r["Ld"]) for r in runs.values()})
+    table = {}
+    for r in runs.values():
+        table[(r["scene"], int(r["Ld"]), r["phi_name"], r["pairs"])] = r
+    out = {"panels": [], "beam": []}
+    for scene in ("mt", "dent"):
+        for pairs in PAIRS:
+            for Ld in sizes:
+                base = table.get((scene, Ld, "0", pairs))
+                cells = []
+                for phi, _ in ANGLES:
+                    r = table.get((scene, Ld, phi, pairs))
+                    if not r:
+                        cells.append("-")
+                        continue
+                    vs0 = r["value"] / base["value"] - 1.0 if base else float("nan")
+                    arrest = r["value"] / r["value_first"] - 1.0
+                    cells.append(f"{r['value']:.4f} ({100 * vs0:+.1f}%, {100 * arrest:+.1f}%, "
+                                 f"{r.get('path_dev_d')})")
+                    out["panels"].append(dict(scene=scene, pairs=pairs, Ld=Ld, phi=phi,
+                                              value=r["value"], value_first=r["value_first"],
+                                              reference=r["reference"], vs_phi0=vs0,
+                                              peak_over_first=arrest + 1.0,
+                                              path_dev_d=r.get("path_dev_d")))
+                print(f"{scene} pairs {pairs} L/d {Ld}: " + " | ".join(cells))
+    for pairs in PAIRS:
+        for Ld in sizes:
+            cells = []
+            for phi, _ in ANGLES:
+                r = table.get(("beam", Ld, phi, pairs))
+                if not r:
+                    cells.append("-")
+                    continue
+                kink = float(r["kink_deg"]) if r["kink_deg"] not in (None, "none") else float("nan")
+                cells.append(f"{kink:.1f} ({r['ratio']:.3f})")
+                out["beam"].append(dict(pairs=pairs, Ld=Ld, phi=phi, kink_deg=kink,
+                                        kink_error_deg=kink - MTS_KINK, ratio=r["ratio"],
+                                        ratio_first=r["ratio_first"]))
+            print(f"beam pairs {pairs} L/d {Ld}: kink deg (P_max/P_ref) " + " | ".join(cells))
+    with open(os.path.join(RESULTS, "summary.json"), "w") as f:
+        json.dump(out, f, indent=1)
+    figure(out, sizes)
+
+
+def figure(out, sizes):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    deg = {phi: 7.5 * k for phi, k in ANGLES}
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4.5))
+    styles = {"intact": "--", "tip": "-"}
+    for ax, scene in zip(axs[:2], ("mt", "dent")):
+        for pairs in PAIRS:
+            for Ld in sizes:
+                pts = [(deg[p["phi"]], p["value"]) for p in out["panels"]
+                       if p["scene"] == scene and p["pairs"] == pairs and p["Ld"] == Ld]
+                if pts:
+                    pts.sort()
+                    ax.plot(*zip(*pts), styles[pairs], marker="o", label=f"pairs {pairs}, L/d {Ld}")
+        ref = [p["reference"] for p in out["panels"] if p["scene"] == scene]
+        if ref:
+            ax.axhline(ref[0], color="k", lw=0.8, label="LEFM")
+        ax.set_xlabel("lattice angle phi (deg)")
+        ax.set_ylabel("peak Sigma_max sqrt(L)/K_IC")
+        ax.set_title(f"{scene.upper()} 4/22, exact quasi-static")
+        ax.legend(fontsize=7)
+    ax = axs[2]
+    for pairs in PAIRS:
+        for Ld in sizes:
+            pts = [(deg[p["phi"]], p["kink_deg"]) for p in out["beam"]
+                   if p["pairs"] == pairs and p["Ld"] == Ld]
+            if pts:
+                pts.sort()
+                ax.plot(*zip(*pts), styles[pairs], marker="o", label=f"pairs {pairs}, L/d {Ld}")
+    ax.axhspan(MTS_KINK - 5, MTS_KINK + 5, color="0.85", label="MTS -41.4 +/- 5")
+    ax.set_xlabel("lattice angle phi (deg)")
+    ax.set_ylabel("beam kink over 0.15 L (deg)")
+    ax.set_title("beam, exact quasi-static")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = os.path.join(RESULTS, "orientation.png")
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    m = sub.add_parser("run")
+    m.add_argument("--jobs", type=int, default=2)
+    m.add_argument("--sizes", type=int, nargs="+", default=[44, 88, 176])
+    m.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    sub.add_parser("report")
+    args = ap.parse_args()
+    measure(args) if args.cmd == "run" else report(args)
+
+
+if __name__ == "__main__":
+    main()
