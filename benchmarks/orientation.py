@@ -203,6 +203,51 @@ def report(args):
     with open(os.path.join(RESULTS, "summary.json"), "w") as f:
         json.dump(out, f, indent=1)
     figure(out, sizes)
+    with open(os.path.join(RESULTS, "section.md"), "w") as f:
+        f.write("\n".join(section(out, sizes)) + "\n")
+
+
+def section(out, sizes):
+    """REPORT.md's orientation section (benchmarks/report.py includes it)."""
+    heads = " | ".join(f"phi = {phi}" for phi, _ in ANGLES)
+    L = ["", "## Orientation", "",
+         "The panels and the beam at the lattice angles phi = k pi/24, k = 0..4, with the exact "
+         "quasi-static solver, for fix brittle/break's `pairs intact` (the paper's criterion) and "
+         "`pairs tip` (a pair with one broken bond reads its disk's mean stress; "
+         "`doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/orientation.py run` then "
+         "`report`. Panels: the peak Sigma_max sqrt(L)/K_IC, then (its deviation from phi = 0; "
+         "peak over first rupture - 1, an arrest where large; the largest distance in d of a "
+         "rupture from the crack line over 0.25 L of growth beyond each tip, - where the run "
+         "stopped earlier: L/d 176 runs stop at 0.9 of the peak).", "",
+         "![strength and kink against phi](benchmarks/results/orientation/orientation.png)", "",
+         f"| case | pairs | L/d | {heads} |", "|---|---|---|" + "---|" * len(ANGLES)]
+    for scene in ("mt", "dent"):
+        for pairs in PAIRS:
+            for Ld in sizes:
+                cells = []
+                for phi, _ in ANGLES:
+                    p = next((q for q in out["panels"] if q["scene"] == scene and q["pairs"] == pairs
+                              and q["Ld"] == Ld and q["phi"] == phi), None)
+                    if p is None:
+                        cells.append("")
+                        continue
+                    dev = "-" if p["path_dev_d"] is None else f"{p['path_dev_d']:.1f}"
+                    cells.append(f"{p['value']:.4f} ({100 * p['vs_phi0']:+.1f}%; "
+                                 f"{100 * (p['peak_over_first'] - 1):+.1f}%; {dev})")
+                L.append(f"| {scene.upper()} 4/22 | {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    L += ["", f"Beam: the kink over 0.15 L in degrees (MTS {MTS_KINK}), then (P_max/P_ref).", "",
+          f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
+    for pairs in PAIRS:
+        for Ld in sizes:
+            cells = []
+            for phi, _ in ANGLES:
+                b = next((q for q in out["beam"] if q["pairs"] == pairs and q["Ld"] == Ld
+                          and q["phi"] == phi), None)
+                cells.append("" if b is None else f"{b['kink_deg']:.1f} ({b['ratio']:.3f})")
+            L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    L += ["", "Raw lines: [`benchmarks/results/orientation/runs.jsonl`]"
+          "(benchmarks/results/orientation/runs.jsonl)."]
+    return L
 
 
 def figure(out, sizes):

@@ -203,6 +203,12 @@ if(python_found)
   set_tests_properties(quasistatic_matches_python_solver PROPERTIES LABELS static
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# pairs tip against the paper's pairs intact at lattice angles (issue 14)
+if(python_found)
+  add_test(NAME orientation_pairs_tip
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_orientation.py ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(orientation_pairs_tip PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
 function(quasistatic_case name regex)
   add_test(NAME quasistatic_${name} COMMAND ${LMP} -log none -in ${DECKS}/in.quasistatic -var case ${name})
   set_tests_properties(quasistatic_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
@@ -215,7 +221,10 @@ quasistatic_case(no_displace "ERROR: Brittle/quasistatic: no displace keyword: n
 quasistatic_case(not_a_break_fix "ERROR: Brittle/quasistatic: fix other is not a fix brittle/break")
 quasistatic_case(loaded "ERROR.*Brittle/quasistatic starts from an unloaded lattice, but bond [0-9]+-[0-9]+ has dn = ")
 quasistatic_case(unheld_measure "ERROR: Brittle/quasistatic: measure top x: 8 disks of the group do not have that component displaced")
-quasistatic_case(hinge "ERROR.*Brittle/quasistatic: the stiffness is singular to round-off, at the y displacement of a disk near atom 5: a part of the lattice can move without deforming it")
+# the hinged triangle is disks 3, 4, 5 turning about 3: the pivot that
+# CHOLMOD finds zero (or round-off) is at 4 or 5, x or y, depending on the
+# machine's BLAS; each names the mechanism
+quasistatic_case(hinge "ERROR.*Brittle/quasistatic: the stiffness is singular( to round-off,)? at the [xy] displacement of a disk near atom [45]: a part of the lattice can move without deforming it")
 # brittle/result writes valid JSON (issue 13, item 6)
 if(python_found)
   add_test(NAME result_json COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_result_json.py ${LMP})
