@@ -37,7 +37,10 @@ ANGLES = [("0", 0), ("PI/24", 1), ("PI/12", 2), ("PI/8", 3), ("PI/6", 4)]
 PAIRS = ["intact", "tip"]
 MTS_KINK = -41.4
 DECKS = {"mt": "examples/tension-panel/in.panel", "dent": "examples/tension-panel/in.panel",
-         "beam": "examples/beam/in.beam"}
+         "beam": "examples/beam/in.beam", "biaxial": "examples/biaxial/in.biaxial",
+         "hole": "examples/hole/in.hole"}
+HOLE_RADII = (10, 20)    # the hole's cases: its radius in d in place of L/d
+BIAXIAL_KINK = -70.5    # MTS, pure mode II
 
 
 def key(scene, Ld, phi, pairs):
@@ -45,8 +48,14 @@ def key(scene, Ld, phi, pairs):
 
 
 def cases(sizes):
+    for R in HOLE_RADII:
+        for phi, _ in ANGLES:
+            for pairs in PAIRS:
+                yield "hole", R, phi, pairs
     for Ld in sizes:
-        for scene in ("mt", "dent", "beam"):
+        for scene in ("mt", "dent", "beam", "biaxial"):
+            if scene == "biaxial" and Ld > 88:
+                continue
             for phi, _ in ANGLES:
                 for pairs in PAIRS:
                     yield scene, Ld, phi, pairs
@@ -54,7 +63,14 @@ def cases(sizes):
 
 def deck_vars(scene, Ld, phi, pairs, tmp):
     v = {"solver": "quasistatic", "Ld": Ld, "phi": phi, "pairs": pairs}
-    if scene == "beam":
+    if scene == "hole":
+        v = {"solver": "quasistatic", "R": Ld, "phi": phi, "pairs": pairs, "nmax": 6 * Ld,
+             "pathinc": os.path.join(tmp, "hole_path.inc")}
+    elif scene == "biaxial":
+        v.update(lattice=os.path.join(tmp, "lattice.dump"), bonds=os.path.join(tmp, "bonds.txt"),
+                 kinkfile=os.path.join(tmp, "kink.inc"), pathfile=os.path.join(tmp, "path.json"),
+                 series=os.path.join(tmp, "series.txt"))
+    elif scene == "beam":
         v.update(rule="worst", contact="no", crackcontact="no", nmax=90, stop=1.0,
                  kinkfile=os.path.join(tmp, "kink.inc"), pathfile=os.path.join(tmp, "path.json"),
                  series=os.path.join(tmp, "series.txt"))
@@ -83,9 +99,11 @@ def run_one(launcher, scene, Ld, phi, pairs, workdir):
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{log}")
     with open(result) as f:
         line = json.loads(f.read().strip().splitlines()[-1])
+    if scene == "hole":
+        line["Ld"] = Ld
     line.update(key=key(scene, Ld, phi, pairs), scene=scene, phi_name=phi, pairs=pairs,
                 wall_s=round(time.time() - t0, 2))
-    if scene != "beam":
+    if scene in ("mt", "dent"):
         line["path_dev_d"] = panel_path_deviation(ruptures, os.path.join(tmp, "log.lammps"), scene,
                                                   Ld)
     return line
@@ -152,6 +170,12 @@ def measure(args):
 
 
 def summary(r):
+    if r["scene"] == "hole":
+        return (f"first rupture {r['first_dy']} d from the equator at Sigma {r['value']:.4f} "
+                f"(Kirsch {r['reference']:.4f}), within 2R: {r['near']} ruptures, farthest {r['dymax']} d")
+    if r["scene"] == "biaxial":
+        return (f"kinks {r['kink1_deg']} / {r['kink2_deg']} deg, peak {r['value']:.4f}, "
+                f"first {r['value_first']:.4f}")
     if r["scene"] == "beam":
         return (f"P_max/P_ref {r['ratio']:.4f}, first {r['ratio_first']:.4f}, "
                 f"kink {r['kink_deg']} deg")
@@ -161,7 +185,7 @@ def summary(r):
 
 def report(args):
     runs = load_runs(os.path.join(RESULTS, "runs.jsonl"))
-    sizes = sorted({int(r["Ld"]) for r in runs.values()})
+    sizes = sorted({int(r["Ld"]) for r in runs.values() if r["scene"] != "hole"})
     table = {}
     for r in runs.values():
         table[(r["scene"], int(r["Ld"]), r["phi_name"], r["pairs"])] = r
@@ -200,6 +224,26 @@ def report(args):
                                         kink_error_deg=kink - MTS_KINK, ratio=r["ratio"],
                                         ratio_first=r["ratio_first"]))
             print(f"beam pairs {pairs} L/d {Ld}: kink deg (P_max/P_ref) " + " | ".join(cells))
+    out["hole"] = []
+    for pairs in PAIRS:
+        for R in HOLE_RADII:
+            for phi, _ in ANGLES:
+                r = table.get(("hole", R, phi, pairs))
+                if r:
+                    num = lambda v: float(v) if v not in (None, "none") else float("nan")
+                    out["hole"].append(dict(pairs=pairs, R=R, phi=phi, first_dy=num(r["first_dy"]),
+                                            dymax=num(r["dymax"]), near=r["near"], value=r["value"],
+                                            reference=r["reference"]))
+    out["biaxial"] = []
+    for pairs in PAIRS:
+        for Ld in sizes:
+            for phi, _ in ANGLES:
+                r = table.get(("biaxial", Ld, phi, pairs))
+                if r:
+                    k = [float(r[f"kink{t}_deg"]) if r[f"kink{t}_deg"] not in (None, "none") else float("nan")
+                         for t in (1, 2)]
+                    out["biaxial"].append(dict(pairs=pairs, Ld=Ld, phi=phi, kink1_deg=k[0], kink2_deg=k[1],
+                                               value=r["value"], value_first=r["value_first"]))
     with open(os.path.join(RESULTS, "summary.json"), "w") as f:
         json.dump(out, f, indent=1)
     figure(out, sizes)
@@ -245,6 +289,34 @@ def section(out, sizes):
                           and q["phi"] == phi), None)
                 cells.append("" if b is None else f"{b['kink_deg']:.1f} ({b['ratio']:.3f})")
             L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    L += ["", f"Biaxial plate (alpha 60, a/L 0.41, pure shear on the crack): the kinks over 0.05 L "
+          f"at the two tips in degrees (MTS {BIAXIAL_KINK}), then (peak Sigma_y sqrt(L) / its value "
+          "at the first rupture).", "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
+    for pairs in PAIRS:
+        for Ld in sizes:
+            cells = []
+            for phi, _ in ANGLES:
+                b = next((q for q in out.get("biaxial", []) if q["pairs"] == pairs and q["Ld"] == Ld
+                          and q["phi"] == phi), None)
+                cells.append("" if b is None else f"{b['kink1_deg']:.1f} / {b['kink2_deg']:.1f} "
+                             f"({b['value'] / b['value_first']:.2f})")
+            if any(cells):
+                L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    L += ["", "Plate with a hole (examples/hole, uniaxial tension along y, plate 8R square): the "
+          "first rupture's distance from the equator in d, then (the largest distance from it of "
+          "the ruptures within 2R of the centre; Sigma at the first rupture over Kirsch's "
+          "3 Sigma = K_IC / sqrt(pi d / 2)).", "", f"| pairs | R/d | {heads} |",
+          "|---|---|" + "---|" * len(ANGLES)]
+    for pairs in PAIRS:
+        for R in HOLE_RADII:
+            cells = []
+            for phi, _ in ANGLES:
+                h = next((q for q in out.get("hole", []) if q["pairs"] == pairs and q["R"] == R
+                          and q["phi"] == phi), None)
+                cells.append("" if h is None else f"{h['first_dy']:.2f} ({h['dymax']:.2f}; "
+                             f"{h['value'] / h['reference']:.3f})")
+            if any(cells):
+                L.append(f"| {pairs} | {R} | " + " | ".join(cells) + " |")
     L += ["", "Raw lines: [`benchmarks/results/orientation/runs.jsonl`]"
           "(benchmarks/results/orientation/runs.jsonl)."]
     return L

@@ -209,6 +209,13 @@ if(python_found)
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_orientation.py ${LMP} ${CMAKE_SOURCE_DIR})
   set_tests_properties(orientation_pairs_tip PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# examples/hole at a general angle: builds, grows, and its path tool reports
+add_test(NAME example_hole
+  COMMAND ${LMP} -log none -in in.hole -var R 6 -var phi PI/12 -var nmax 10
+    -var ruptures ${CMAKE_CURRENT_BINARY_DIR}/hole.ruptures -var pathinc ${CMAKE_CURRENT_BINARY_DIR}/hole_path.inc
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/hole)
+set_tests_properties(example_hole PROPERTIES
+  PASS_REGULAR_EXPRESSION "hole: first rupture at \\([-0-9.]+, [-0-9.]+\\): [0-9.]+ d from the equator")
 function(quasistatic_case name regex)
   add_test(NAME quasistatic_${name} COMMAND ${LMP} -log none -in ${DECKS}/in.quasistatic -var case ${name})
   set_tests_properties(quasistatic_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
