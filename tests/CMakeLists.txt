@@ -203,6 +203,13 @@ if(python_found)
   set_tests_properties(quasistatic_matches_python_solver PROPERTIES LABELS static
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# a restart is a continuation (issue 18): split at steps with and without a
+# rupture, damped and undamped, 1 and 2 ranks, written on 2 read on 1
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME restart_continues_the_run
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(restart_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
 # pairs tip against the paper's pairs intact at lattice angles (issue 14)
 if(python_found)
   add_test(NAME orientation_pairs_tip

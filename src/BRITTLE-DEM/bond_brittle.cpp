@@ -11,6 +11,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_brittle_continue.h"
 #include "fix_brittle_rotation.h"
 #include "force.h"
 #include "memory.h"
@@ -507,6 +508,9 @@ void BondBrittle::init_style()
     modify->add_fix(fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
     ifix = modify->find_fix(FixBrittleRotation::FIX_ID);
   }
+  // after the user's fixes (and the rotation fix), so its setup runs last
+  if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
+    modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
   state.bind(lmp);
   collect_stale_slots();
   dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->record_ids();

@@ -4,6 +4,8 @@
 
 #include "fix_brittle_boundary.h"
 
+#include "fix_brittle_continue.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -21,7 +23,7 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), power(0.0), work_done(0.0)
+    Fix(lmp, narg, arg), power(0.0), restored(false), work_done(0.0)
 {
   if (narg != 5)
     error->all(FLERR, "Illegal fix brittle/boundary command: expected "
@@ -77,7 +79,10 @@ void FixBrittleBoundary::setup(int)
                  "step ({}); at most 1 is possible (|v| dt <= r = {})",
                  id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,
                  update->dt, all);
-  hold(false);
+  // continuing a restart file with its forces (fix brittle/continue): the
+  // reaction and power are the checkpointed step's, as in the straight run
+  hold(false, !(restored && FixBrittleContinue::continues_restart(lmp)));
+  restored = false;
 }
 
 void FixBrittleBoundary::min_setup(int)
@@ -96,8 +101,9 @@ void FixBrittleBoundary::min_post_force(int)
 }
 
 // remove the force on the held components; the work is the trapezoid
-// rule of the power over the step
-void FixBrittleBoundary::hold(bool count_work)
+// rule of the power over the step. book: take the reaction and power from
+// these forces
+void FixBrittleBoundary::hold(bool count_work, bool book)
 {
   double **f = atom->f;
   const int *mask = atom->mask;
@@ -111,6 +117,7 @@ void FixBrittleBoundary::hold(bool count_work)
           f[i][c] = 0.0;
         }
   MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (!book) return;
   reaction[0] = all[0];
   reaction[1] = all[1];
   if (count_work) work_done += 0.5 * update->dt * (power + all[2]);
@@ -126,16 +133,27 @@ double FixBrittleBoundary::compute_vector(int n)
 void FixBrittleBoundary::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[2] = {work_done, power};
+  const double list[5] = {RESTART_FORMAT, work_done, power, reaction[0], reaction[1]};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
+  fwrite(list, sizeof(double), 5, fp);
 }
 
+// the first format held work and power only; the second starts with a
+// marker no work takes
 void FixBrittleBoundary::restart(char *buf)
 {
-  double list[2];
+  double list[5];
+  std::memcpy(list, buf, 2 * sizeof(double));
+  if (list[0] != RESTART_FORMAT) {
+    work_done = list[0];
+    power = list[1];
+    return;
+  }
   std::memcpy(list, buf, sizeof(list));
-  work_done = list[0];
-  power = list[1];
+  work_done = list[1];
+  power = list[2];
+  reaction[0] = list[3];
+  reaction[1] = list[4];
+  restored = true;
 }

@@ -42,9 +42,12 @@ class FixBrittleBoundary : public Fix {
   int held[2];
   double reaction[2];
   double power;        // the boundary's power at the last force computation
+  bool restored;       // reaction and power came from a restart file
+  // the first value of the second restart format (the first began with the work)
+  static constexpr double RESTART_FORMAT = -2.0e300;
   double work_done;
 
-  void hold(bool count_work);
+  void hold(bool count_work, bool book = true);
 };
 
 }    // namespace LAMMPS_NS

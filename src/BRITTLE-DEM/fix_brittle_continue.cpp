@@ -1,0 +1,180 @@
+/* ----------------------------------------------------------------------
+   BRITTLE-DEM: forces in restart files (see fix_brittle_continue.h)
+------------------------------------------------------------------------- */
+
+#include "fix_brittle_continue.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixBrittleContinue::FixBrittleContinue(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), saved(nullptr), pending(false), applied(false), rearmed(false),
+    saved_step(-1), run_end_step(-1), run_end_digest(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = NVALUES;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixBrittleContinue::~FixBrittleContinue()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(saved);
+}
+
+int FixBrittleContinue::setmask()
+{
+  return 0;
+}
+
+bool FixBrittleContinue::continues_restart(LAMMPS *lmp)
+{
+  const int ifix = lmp->modify->find_fix(FIX_ID);
+  if (ifix < 0) return false;
+  auto *fix = dynamic_cast<FixBrittleContinue *>(lmp->modify->fix[ifix]);
+  if (!fix || !fix->pending || fix->saved_step != lmp->update->ntimestep ||
+      lmp->update->whichflag != 1)
+    return false;
+  // after a run of no steps (run 0) the forces stay the restart file's, if
+  // no command has moved anything since
+  return !fix->rearmed || fix->digest() == fix->run_end_digest;
+}
+
+// last in the setup: the integrators' first half kick uses the forces and
+// torques that the straight run used
+void FixBrittleContinue::setup(int)
+{
+  applied = continues_restart(lmp);
+  pending = rearmed = false;
+  if (!applied) return;
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int c = 0; c < 3; c++) f[i][c] = saved[i][c];
+    if (torque)
+      for (int c = 0; c < 3; c++) torque[i][c] = saved[i][3 + c];
+  }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Bond brittle: the run continues the restart file's step {} with its "
+                        "forces\n", saved_step);
+}
+
+// the forces in atom->f after a run belong to its last step; write_restart
+// between runs may keep them only if no command has moved anything since.
+// A run of no steps that put the restart file's forces back keeps them for
+// the next run.
+void FixBrittleContinue::post_run()
+{
+  run_end_step = update->ntimestep;
+  run_end_digest = digest();
+  if (applied && update->ntimestep == saved_step) pending = rearmed = true;
+  applied = false;
+}
+
+// a digest of what the forces depend on, independent of the atoms' order
+// and of their distribution over ranks
+uint64_t FixBrittleContinue::digest() const
+{
+  uint64_t mine = 0, all = 0;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++) {
+    uint64_t h = 1469598103934665603ULL ^ (uint64_t) atom->tag[i];
+    auto mix = [&h](const double *p, int n) {
+      for (int k = 0; k < n; k++) {
+        uint64_t bits;
+        std::memcpy(&bits, &p[k], sizeof(bits));
+        h = (h ^ bits) * 1099511628211ULL;
+      }
+    };
+    mix(x[i], 3);
+    mix(v[i], 3);
+    if (omega) mix(omega[i], 3);
+    mine += h;
+  }
+  MPI_Allreduce(&mine, &all, 1, MPI_UINT64_T, MPI_SUM, world);
+  return all;
+}
+
+// (on every rank; only rank 0 holds the file) whether the forces saved
+// per atom are those of this step
+void FixBrittleContinue::write_restart(FILE *fp)
+{
+  const bool in_run = update->whichflag != 0;
+  const bool after_run = run_end_step == update->ntimestep && digest() == run_end_digest;
+  if (comm->me != 0) return;
+  const double list[2] = {(in_run || after_run) ? 1.0 : 0.0, (double) update->ntimestep};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+void FixBrittleContinue::restart(char *buf)
+{
+  double list[2];
+  std::memcpy(list, buf, sizeof(list));
+  pending = list[0] != 0.0;
+  saved_step = (bigint) list[1];
+}
+
+int FixBrittleContinue::pack_restart(int i, double *buf)
+{
+  buf[0] = NVALUES + 1;
+  for (int c = 0; c < 3; c++) buf[1 + c] = atom->f[i][c];
+  for (int c = 0; c < 3; c++) buf[4 + c] = atom->torque ? atom->torque[i][c] : 0.0;
+  return NVALUES + 1;
+}
+
+void FixBrittleContinue::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int c = 0; c < NVALUES; c++) saved[nlocal][c] = extra[nlocal][m++];
+}
+
+void FixBrittleContinue::grow_arrays(int nmax)
+{
+  memory->grow(saved, nmax, NVALUES, "brittle/continue:saved");
+}
+
+void FixBrittleContinue::copy_arrays(int i, int j, int)
+{
+  for (int c = 0; c < NVALUES; c++) saved[j][c] = saved[i][c];
+}
+
+void FixBrittleContinue::set_arrays(int i)
+{
+  for (int c = 0; c < NVALUES; c++) saved[i][c] = 0.0;
+}
+
+int FixBrittleContinue::pack_exchange(int i, double *buf)
+{
+  for (int c = 0; c < NVALUES; c++) buf[c] = saved[i][c];
+  return NVALUES;
+}
+
+int FixBrittleContinue::unpack_exchange(int nlocal, double *buf)
+{
+  for (int c = 0; c < NVALUES; c++) saved[nlocal][c] = buf[c];
+  return NVALUES;
+}
+
+double FixBrittleContinue::memory_usage()
+{
+  return (double) atom->nmax * NVALUES * sizeof(double);
+}

@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: internal fix that makes a restart a continuation. Velocity
+   Verlet starts each step with a half kick by the forces of the step
+   before; a run read from a restart file would use forces recomputed at
+   setup instead, which differ where a bond broke at the checkpointed step
+   (the straight run still used its intact force) and wherever damping acts
+   (setup sees full-step velocities, the straight run half-step ones). This
+   fix writes every atom's force and torque to restart files and, at the
+   setup of the first run after read_restart at the same step, puts them
+   back: the run then continues bit for bit. Created by bond brittle after
+   the user's fixes, so its setup runs last.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(BRITTLE/CONTINUE,FixBrittleContinue);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_BRITTLE_CONTINUE_H
+#define LMP_FIX_BRITTLE_CONTINUE_H
+
+#include "fix.h"
+
+#include <cstdint>
+
+namespace LAMMPS_NS {
+
+class FixBrittleContinue : public Fix {
+ public:
+  static constexpr const char *FIX_ID = "BRITTLE_CONTINUE";
+  static constexpr int NVALUES = 6;    // fx fy fz tx ty tz
+
+  FixBrittleContinue(class LAMMPS *, int, char **);
+  ~FixBrittleContinue() override;
+  int setmask() override;
+  void setup(int) override;
+  void post_run() override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return NVALUES + 1; }
+  int maxsize_restart() override { return NVALUES + 1; }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
+
+  // the setup of this run will put back the checkpointed forces: the fixes
+  // that book reactions keep theirs from the restart file instead of
+  // reading them from the setup's forces
+  static bool continues_restart(class LAMMPS *);
+
+ private:
+  double **saved;      // per atom: the forces and torque of the checkpointed step
+  bool pending;        // restored from a restart file, not yet put back
+  bool applied;        // this run's setup put them back
+  bool rearmed;        // kept over a run of no steps
+  bigint saved_step;   // the step the forces belong to
+  // after a run: its last step and a digest of the state the forces belong to
+  bigint run_end_step;
+  uint64_t run_end_digest;
+  uint64_t digest() const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""A restart is a continuation (issue 18): the cracking L/d 11 panel of
+tests/decks/in.checkpoint run to step 1000 in one go, against the same run
+split by a restart file written at a step on which a bond broke (and at one
+on which none did), damped and undamped, on 1 and 2 ranks and written on 2
+ranks read on 1. The continued run must end with the unsplit run's
+positions to 1e-12 d and write the same rupture records after the split,
+digit for digit. Not bit for bit: the continued run holds its atoms in
+another order, so each disk's bond forces are summed in another order
+(the first step after the split is exact in positions, its velocities
+differ by 1 ulp); the velocities' difference is printed.
+
+    test_continuation.py LAUNCHER MPIEXEC SOURCE_DIR
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
+deck = os.path.join(src, "tests", "decks", "in.checkpoint")
+failures = []
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def run(d, ranks, *pairs):
+    cmd = [lmp, "-in", deck, "-log", "none", "-screen", "none"]
+    if ranks > 1:
+        cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+    for k, v in pairs:
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
+
+
+def records(path, after=-1):
+    with open(path) as f:
+        return [l for l in f if l.strip() and not l.startswith("#") and int(l.split()[0]) > after]
+
+
+def state(path):
+    return np.loadtxt(path, skiprows=9)
+
+
+with tempfile.TemporaryDirectory() as d:
+    for damp in (0.05, 0.0):
+        for ranks in (1, 2):
+            tag = f"d{round(damp * 100)}n{ranks}"    # no dots: the deck tests the name in an if
+            # where bonds break: the unsplit run's records
+            run(d, ranks, ("damp", damp), ("out", f"u{tag}"), ("every", 1000), ("final", f"u{tag}_final"))
+            steps = [int(l.split()[0]) for l in records(os.path.join(d, f"u{tag}.ruptures"))]
+            if len(steps) < 4:
+                check(False, f"{tag}: the unsplit run breaks {len(steps)} bonds (want a cascade)")
+                continue
+            with_rupture = steps[len(steps) // 2]
+            without = next(s for s in range(with_rupture + 1, 1000) if s not in steps)
+            ref = state(os.path.join(d, f"u{tag}_final"))
+            for split in (with_rupture, without):
+                # written on `ranks`, read on the same and (from 2) on 1
+                run(d, ranks, ("damp", damp), ("out", f"w{tag}s{split}"), ("every", split))
+                for readers in sorted({ranks, 1}):
+                    out = f"c{tag}s{split}r{readers}"
+                    run(d, readers, ("damp", damp), ("phase", "resume"), ("from", f"w{tag}s{split}.{split}"),
+                        ("out", out), ("final", f"{out}_final"))
+                    got = state(os.path.join(d, f"{out}_final"))
+                    dx = np.abs(got[:, 1:3] - ref[:, 1:3]).max()
+                    dv = np.abs(got[:, 3:] - ref[:, 3:]).max()
+                    kind = "a step with a rupture" if split == with_rupture else "a step without"
+                    check(dx < 1e-12,
+                          f"damp {damp}, written on {ranks} read on {readers}, split at {split} ({kind}): "
+                          f"final positions off by {dx:.1e}, velocities by {dv:.1e}")
+                    same = records(os.path.join(d, f"{out}.ruptures")) == \
+                        records(os.path.join(d, f"u{tag}.ruptures"), split)
+                    check(same, f"   ... the rupture records after step {split} are the unsplit run's")
+print(f"{'FAILED: ' + str(len(failures)) if failures else 'all passed'}")
+sys.exit(1 if failures else 0)
