@@ -71,6 +71,21 @@ else()
 endif()
 target_compile_options(brittledem PRIVATE ${WARNINGS})
 
+# --- the package as a LAMMPS plugin (plugin load), for a LAMMPS of this
+# version built with the PLUGIN package: the same sources, not linked to a
+# liblammps (the host provides LAMMPS)
+add_library(brittledem_plugin MODULE ${PKG_SOURCES} src/plugin/brittle_plugin.cpp)
+target_include_directories(brittledem_plugin PRIVATE ${PKG_DIR} ${GEN_DIR})
+target_include_directories(brittledem_plugin SYSTEM PRIVATE /usr/include/lammps ${LAMMPS_HEADERS_DIR}/src)
+target_link_libraries(brittledem_plugin PRIVATE MPI::MPI_CXX Eigen3::Eigen)
+target_compile_definitions(brittledem_plugin PRIVATE LAMMPS_SMALLBIG)
+if(BRITTLE_DEM_USE_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(brittledem_plugin SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_compile_definitions(brittledem_plugin PRIVATE BRITTLE_DEM_CHOLMOD)
+  target_link_libraries(brittledem_plugin PRIVATE ${CHOLMOD_LIBRARY})
+endif()
+target_compile_options(brittledem_plugin PRIVATE ${WARNINGS})
+
 # --- the launcher: stock lmp plus the package
 add_executable(lmp_brittle src/host/main.cpp)
 target_link_libraries(lmp_brittle PRIVATE brittledem)

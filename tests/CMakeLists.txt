@@ -210,6 +210,16 @@ if(python_found AND MPIEXEC_EXECUTABLE)
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   set_tests_properties(restart_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# LAMMPS built from source with the package in-tree and as a plugin
+# (issue 20): configure with -D BRITTLE_DEM_SOURCE_LAMMPS=DIR after
+# scripts/build-lammps-from-source.sh DIR
+set(BRITTLE_DEM_SOURCE_LAMMPS "" CACHE PATH "builds of scripts/build-lammps-from-source.sh, to test")
+if(python_found AND BRITTLE_DEM_SOURCE_LAMMPS)
+  add_test(NAME lammps_built_from_source
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_lammps_builds.py ${LMP}
+      $<TARGET_FILE:brittledem_plugin> ${BRITTLE_DEM_SOURCE_LAMMPS} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lammps_built_from_source PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
 # pairs tip against the paper's pairs intact at lattice angles (issue 14)
 if(python_found)
   add_test(NAME orientation_pairs_tip
