@@ -158,6 +158,7 @@ add_test(NAME fix_brittle_break COMMAND test_fix_brittle_break)
 bad_input(break_needs_kic "-var;fixbreak;fix b all brittle/break 1" "ERROR: Illegal fix brittle/break command")
 bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "ERROR: Fix brittle/break: kic = -1 must be finite and > 0")
 bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "ERROR: Fix brittle/break: rule must be all or worst, got some")
+bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both" "ERROR: Fix brittle/break: pairs must be intact, any or tip, got both")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
