@@ -52,6 +52,15 @@ function(bad_input name vars regex)
   set_tests_properties(bad_input_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 bad_input(valid_deck_runs "" "bad_input: no error")
+# silent mistakes warned about at setup (issue 19), each naming the fix to use
+bad_input(warn_sphere_inertia "-var;integrator;nve/sphere;-var;steps;5"
+  "WARNING: Bond brittle: fix nve nve/sphere turns the disks as spheres \\(inertia 2/5 m r\\^2\\); bond brittle's disks are discs: use 'fix nve all nve/sphere disc'.*bad_input: no error")
+bad_input(warn_no_rotation "-var;integrator;nve;-var;steps;5"
+  "WARNING: Bond brittle: fix nve nve moves the disks but does not turn them \\(omega stays fixed while the bonds apply torques\\): use 'fix nve all nve/sphere disc'")
+bad_input(warn_no_enforce2d "-var;plane;print no-plane;-var;steps;5"
+  "WARNING: Bond brittle: no fix enforce2d in this 2D run: out-of-plane forces and velocities that other commands introduce would grow; use 'fix ID all enforce2d'")
+bad_input(no_warning_when_right "-var;steps;5" "bad_input: no error")
+set_tests_properties(bad_input_no_warning_when_right PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING: Bond brittle")
 bad_input(nu_above_third "-var;nu;0.35" "ERROR: Bond coeff brittle: nu = 0.35 is outside \\(-1, 1/3\\]")
 bad_input(nu_0.34_refused "-var;nu;0.34" "ERROR: Bond coeff brittle: nu = 0.34 is outside \\(-1, 1/3\\]")
 set_tests_properties(bad_input_nu_0.34_refused PROPERTIES LABELS stability)

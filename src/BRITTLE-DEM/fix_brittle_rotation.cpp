@@ -178,6 +178,7 @@ void FixBrittleRotation::pre_neighbor()
 void FixBrittleRotation::setup(int)
 {
   if (bond) bond->report_timestep();
+  integrators.warn(lmp);
 }
 
 // the integrators have drifted x with the half-step velocity: drift theta

@@ -21,6 +21,7 @@ FixStyle(BRITTLE/ROTATION,FixBrittleRotation);
 #ifndef LMP_FIX_BRITTLE_ROTATION_H
 #define LMP_FIX_BRITTLE_ROTATION_H
 
+#include "brittle_integrator_check.h"
 #include "brittle_state.h"
 #include "fix.h"
 
@@ -67,6 +68,7 @@ class FixBrittleRotation : public Fix {
     tagint to;
   };
   BrittleState state;
+  BrittleIntegratorCheck integrators;    // warns at setup about an integrator that cannot serve
   class BondBrittle *bond;    // the bond style, set at init
   int width;                  // partners remembered per atom
   tagint *seen_tag;           // the atom's ID at the last record_ids(); 0: unknown
