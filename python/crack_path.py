@@ -289,22 +289,47 @@ def crack_faces(bonds, atoms, segment, kn=1.0e4, l0=1.0, face=False):
                 shear_energy=float(max(0.0, (e - 0.5 * kn * dn * dn).max())) if len(e) else 0.0)
 
 
-def picture(png, r, tips, results, atoms=None, precrack=(), title=None, window=None, dpi=110):
-    """PNG: the disks (grey), the pre-crack (black), the rupture midpoints (red), the paths (blue)."""
+def disk_diameter(atoms=None, r=None):
+    """The disk diameter in the data's length unit: the median distance from a
+    disk to its nearest neighbour (bonded disks touch), or, without the disks,
+    twice that of the rupture midpoints (half a disk apart along a crack)."""
+    pts, factor = (None, 1.0)
+    if atoms is not None and len(atoms["x"]) > 1:
+        pts = np.column_stack([atoms["x"], atoms["y"]])
+    elif r is not None and len(r["x"]) > 1:
+        pts, factor = np.column_stack([r["x"], r["y"]]), 2.0
+    if pts is None:
+        return 1.0
+    sample = pts[:: max(1, len(pts) // 2000)]
+    near = np.empty(len(sample))
+    for k, p in enumerate(sample):    # at most 2000 rows against all points
+        dist = np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])
+        dist = dist[dist > 0.0]
+        near[k] = dist.min() if len(dist) else np.nan
+    d = factor * float(np.nanmedian(near))
+    return d if np.isfinite(d) and d > 0.0 else 1.0
+
+
+def picture(png, r, tips, results, atoms=None, precrack=(), title=None, window=None, dpi=110,
+            d=None, units=None):
+    """PNG: the disks (grey), the pre-crack (black), the rupture midpoints (red), the paths (blue).
+    d: the disk diameter in the data's unit (default: from the data), units: that unit's name
+    for the axes and the scale bar (default: none, lengths as they are)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    d = d or disk_diameter(atoms, r)
     if atoms is not None:
         xs, ys = atoms["x"], atoms["y"]
     else:
         xs, ys = r["x"], r["y"]
-    x0, x1, y0, y1 = window if window else (xs.min() - 1, xs.max() + 1, ys.min() - 1, ys.max() + 1)
+    x0, x1, y0, y1 = window if window else (xs.min() - d, xs.max() + d, ys.min() - d, ys.max() + d)
     w = 7.5
     h = max(2.5, min(7.5, w * (y1 - y0) / (x1 - x0)))
     fig, ax = plt.subplots(figsize=(w, h + 0.6))
     span = max(x1 - x0, y1 - y0)
-    s = max(0.05, (72.0 * w / span) ** 2 * 0.25)    # about a disk diameter
+    s = max(0.05, (72.0 * w * d / span) ** 2 * 0.25)    # about a disk diameter, in points^2
     if atoms is not None:
         inside = (xs >= x0) & (xs <= x1) & (ys >= y0) & (ys <= y1)
         ax.scatter(xs[inside], ys[inside], s=s, c="0.8", linewidths=0, rasterized=True)
@@ -318,14 +343,20 @@ def picture(png, r, tips, results, atoms=None, precrack=(), title=None, window=N
         circ = plt.Circle(t, res["radius"], fill=False, ls="--", color="tab:green", lw=0.8)
         ax.add_patch(circ)
         if res["kink_deg"] is not None:
-            d = _unit(res["axis_deg"] + res["kink_deg"])
-            ax.plot([t[0], t[0] + res["radius"] * d[0]], [t[1], t[1] + res["radius"] * d[1]],
+            v = _unit(res["axis_deg"] + res["kink_deg"])
+            ax.plot([t[0], t[0] + res["radius"] * v[0]], [t[1], t[1] + res["radius"] * v[1]],
                     "-", color="tab:green", lw=1.5, label="kink" if k == 0 else None)
+    # a scale bar of a round number of disk diameters, about a tenth of the width
+    n = max(1, int(round(0.1 * (x1 - x0) / d / 5.0)) * 5) if (x1 - x0) > 10 * d else 1
+    bx, by = x0 + 0.04 * (x1 - x0), y0 + 0.05 * (y1 - y0)
+    ax.plot([bx, bx + n * d], [by, by], "k-", lw=2)
+    unit = f" {units}" if units else ""
+    ax.text(bx, by + 0.015 * (y1 - y0), f"{n} d = {n * d:.4g}{unit}", fontsize=7, va="bottom")
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
-    ax.set_xlabel("x / d")
-    ax.set_ylabel("y / d")
+    ax.set_xlabel(f"x ({units})" if units else "x")
+    ax.set_ylabel(f"y ({units})" if units else "y")
     if title:
         ax.set_title(title, fontsize=9)
     ax.legend(loc="best", fontsize=7, framealpha=0.8)
@@ -342,7 +373,8 @@ def main(argv=None):
     ap.add_argument("--radius", type=float, required=True, help="distance from the tip for the kink angle")
     ap.add_argument("--annulus", nargs=2, type=float, metavar=("R1", "R2"),
                     help="also the path direction between these distances from the tip")
-    ap.add_argument("--bin", type=float, default=1.0, help="polyline band width (default 1 d)")
+    ap.add_argument("--bin", type=float, default=1.0,
+                    help="polyline band width (default 1: one d in reduced units; in other units give d)")
     ap.add_argument("--series", help="load time series to join on step")
     ap.add_argument("--load", default="P", help="load column of the series (default P)")
     ap.add_argument("--json", help="write the results (all tips) to this JSON file")
@@ -353,6 +385,9 @@ def main(argv=None):
                     metavar=("X1", "Y1", "X2", "Y2"), help="pre-crack segment to draw")
     ap.add_argument("--window", nargs=4, type=float, metavar=("X0", "X1", "Y0", "Y1"))
     ap.add_argument("--title")
+    ap.add_argument("--d", type=float, help="disk diameter for the picture, in the data's unit "
+                                            "(default: from the disks, else from the ruptures)")
+    ap.add_argument("--units", help="name of the data's length unit for the picture (e.g. m)")
     ap.add_argument("--faces", nargs=6, metavar=("BONDS", "ATOMS", "X1", "Y1", "X2", "Y2"),
                     help="check the bonds across the pre-crack X1 Y1 X2 Y2: a bond dump local "
                          "(id1 id2 dist engpot force) and an atom dump (id x y)")
@@ -399,7 +434,8 @@ def main(argv=None):
             json.dump(out, f)
     if args.png:
         atoms = read_atoms(args.atoms) if args.atoms else None
-        picture(args.png, r, args.tip, res, atoms, args.precrack, args.title, args.window)
+        picture(args.png, r, args.tip, res, atoms, args.precrack, args.title, args.window,
+                d=args.d, units=args.units)
     if not args.quiet:
         for i, x in enumerate(res, 1):
             line = (f"tip {i} at ({x['tip'][0]:.3f}, {x['tip'][1]:.3f}), axis {x['axis_deg']:.1f} deg: "

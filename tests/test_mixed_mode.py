@@ -141,6 +141,49 @@ def lmp(launcher, deck, work, *vars_, screen=False):
     return p.stdout
 
 
+def test_crack_path_units():
+    """The crack-path picture in any units (issue 19): the disk diameter comes
+    from the data (a hexagonal lattice of spacing 1 and of 1 mm), so markers,
+    margins and the scale bar follow it; the kink is the same in both units."""
+    import matplotlib.pyplot as plt
+    for d in (1.0, 1.0e-3):
+        xs, ys = np.meshgrid(np.arange(40.0), np.arange(30.0))
+        x = (xs + 0.5 * (ys % 2)) * d
+        y = ys * (math.sqrt(3.0) / 2.0) * d
+        atoms = {"x": x.ravel(), "y": y.ravel()}
+        got = cp.disk_diameter(atoms)
+        check(abs(got / d - 1.0) < 1e-9, f"disk diameter from a lattice of spacing {d:g}: {got:.6g}")
+        with tempfile.TemporaryDirectory() as t:
+            rup = os.path.join(t, "ruptures.txt")
+            with open(rup, "w") as f:
+                f.write("# BRITTLE-DEM ruptures: step id1 id2 xmid ymid K_tt K_tt/K_IC disk other\n")
+            synthetic(rup, (10.0, 10.0), 90.0, -40.0, 20)
+            r = cp.read_ruptures(rup)
+            r["x"], r["y"] = r["x"] * d, r["y"] * d
+            got_r = cp.disk_diameter(None, r)
+            res = cp.analyse(r, [(10.0 * d, 10.0 * d, 90.0)], radius=6.0 * d, bin_width=d)
+            png = os.path.join(t, "path.png")
+            seen = {}
+            scatter = plt.Axes.scatter
+
+            def spy(ax, *a, **k):    # the marker sizes the picture asks for
+                seen.setdefault("s", []).append(k.get("s"))
+                return scatter(ax, *a, **k)
+            plt.Axes.scatter = spy
+            try:
+                cp.picture(png, r, None, res, atoms, units="m" if d < 1 else None)
+            finally:
+                plt.Axes.scatter = scatter
+            if d == 1.0:
+                sizes_reduced, kink_reduced = seen["s"], res[0]["kink_deg"]
+            else:
+                check(os.path.getsize(png) > 1000 and np.allclose(seen["s"], sizes_reduced),
+                      f"picture in metres: marker sizes {seen['s']} = those in d {sizes_reduced}")
+                check(abs(res[0]["kink_deg"] - kink_reduced) < 1e-9,
+                      f"kink in metres {res[0]['kink_deg']} = in d {kink_reduced}")
+            check(0.5 < got_r / d < 2.0, f"disk diameter from the ruptures alone: {got_r:.3g} (d {d:g})")
+
+
 def midpoints(path):
     """The rupture midpoints (x, y) of a rupture file, in its order."""
     r = cp.read_ruptures(path)
@@ -293,6 +336,8 @@ def test_beam_tips(launcher, src):
 
 if __name__ == "__main__":
     what = sys.argv[1]
+    if what == "crack_path":
+        test_crack_path_units()
     if what == "crack_path":
         test_crack_path()
     elif what == "beam":
