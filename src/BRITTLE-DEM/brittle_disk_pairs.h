@@ -92,9 +92,15 @@ void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, S
 {
   StressTensor mean{0.0, 0.0, 0.0};
   int intact = 0;
+  // TIP: the intact pairs' stresses, by the index of their first bond, kept
+  // from the pass that averages them for the second pass
+  PairStress seen[MAX_DISK_BONDS];
+  bool have[MAX_DISK_BONDS] = {false};
   if (set == PairSet::TIP)
     for_each_pair(bonds, n, PairSet::INTACT, tag_of, [&](int i, int j, int c, int) {
-      const StressTensor t = stress_tensor(pair_stress(sample(i), sample(j), constants(c)));
+      seen[i] = pair_stress(sample(i), sample(j), constants(c));
+      have[i] = true;
+      const StressTensor t = stress_tensor(seen[i]);
       mean.xx += t.xx;
       mean.yy += t.yy;
       mean.xy += t.xy;
@@ -113,7 +119,7 @@ void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, S
       const double ny = (bonds[i].ey + bonds[j].ey) * INV_SQRT3;
       visit(i, j, c, o, stress_across(mean, nx, ny, constants(c).k_factor));
     } else {
-      visit(i, j, c, o, pair_stress(sample(i), sample(j), constants(c)));
+      visit(i, j, c, o, have[i] ? seen[i] : pair_stress(sample(i), sample(j), constants(c)));
     }
   });
 }

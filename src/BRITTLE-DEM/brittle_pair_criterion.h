@@ -49,6 +49,24 @@ inline PairConstants pair_constants(double d, double h, double E, double nu)
           std::sqrt(0.5 * PI * d)};
 }
 
+// From the tractions s_n, s_t on a pair's line and the trace S of the
+// stress: A, s_I, s_II and K_tt. s_I is the principal stress whose axis lies
+// within 45 degrees of n: the larger one where s_nn > s_tt (A < 0), the
+// smaller where A > 0. At A = 0 both axes are 45 degrees from n: take the
+// more tensile one, also when round-off leaves A a few ulps from 0. (Equal
+// to s_n + s_t tan(beta) with beta = -atan(2 s_t / A) / 2, without the
+// trigonometry.)
+inline void set_principal(PairStress &p, double S, double k_factor)
+{
+  const double A = S - 2.0 * p.s_n;    // s_tt - s_nn
+  const double tie = 1e-13 * (std::fabs(S) + std::fabs(p.s_n) + std::fabs(p.s_t));
+  const double radius = std::sqrt(0.25 * A * A + p.s_t * p.s_t);
+  p.A = std::fabs(A) <= tie ? 0.0 : A;
+  p.s_I = 0.5 * S + (p.A > 0.0 ? -radius : radius);
+  p.s_II = S - p.s_I;
+  p.K_tt = p.s_I * k_factor;
+}
+
 // ki and kj are 60 degrees apart, kj counter-clockwise from ki.
 inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, const PairConstants &c)
 {
@@ -62,19 +80,7 @@ inline PairStress pair_stress(const BondSample &ki, const BondSample &kj, const 
   p.s_t = ft * c.inv_dh;
   p.e_nn = (SQRT3 * ki.dn + ki.dt + SQRT3 * kj.dn - kj.dt) * c.inv_nn;
   p.e_tt = (ki.dn - SQRT3 * ki.dt + kj.dn + SQRT3 * kj.dt) * c.inv_tt;
-  const double S = c.stiffness * (p.e_nn + p.e_tt);    // trace of the stress
-  const double A = S - 2.0 * p.s_n;                     // s_tt - s_nn
-  // s_I is the principal stress whose axis lies within 45 degrees of n:
-  // the larger one where s_nn > s_tt (A < 0), the smaller where A > 0. At
-  // A = 0 both axes are 45 degrees from n: take the more tensile one, also
-  // when round-off leaves A a few ulps from 0. (Equal to s_n + s_t tan(beta)
-  // with beta = -atan(2 s_t / A) / 2, without the trigonometry.)
-  const double tie = 1e-13 * (std::fabs(S) + std::fabs(p.s_n) + std::fabs(p.s_t));
-  const double radius = std::sqrt(0.25 * A * A + p.s_t * p.s_t);
-  p.A = std::fabs(A) <= tie ? 0.0 : A;
-  p.s_I = 0.5 * S + (p.A > 0.0 ? -radius : radius);
-  p.s_II = S - p.s_I;
-  p.K_tt = p.s_I * c.k_factor;
+  set_principal(p, c.stiffness * (p.e_nn + p.e_tt), c.k_factor);    // S: trace of the stress
   return p;
 }
 
@@ -109,14 +115,7 @@ inline PairStress stress_across(const StressTensor &s, double nx, double ny, dou
   p.ny = ny;
   p.s_n = s.xx * nx * nx + s.yy * ny * ny + 2.0 * s.xy * nx * ny;
   p.s_t = (s.yy - s.xx) * nx * ny + s.xy * (nx * nx - ny * ny);
-  const double S = s.xx + s.yy;
-  const double A = S - 2.0 * p.s_n;
-  const double tie = 1e-13 * (std::fabs(S) + std::fabs(p.s_n) + std::fabs(p.s_t));
-  const double radius = std::sqrt(0.25 * A * A + p.s_t * p.s_t);
-  p.A = std::fabs(A) <= tie ? 0.0 : A;
-  p.s_I = 0.5 * S + (p.A > 0.0 ? -radius : radius);
-  p.s_II = S - p.s_I;
-  p.K_tt = p.s_I * k_factor;
+  set_principal(p, s.xx + s.yy, k_factor);
   return p;
 }
 

@@ -113,10 +113,12 @@ uint64_t FixBrittleContinue::digest() const
 // per atom are those of this step
 void FixBrittleContinue::write_restart(FILE *fp)
 {
-  const bool in_run = update->whichflag != 0;
-  const bool after_run = run_end_step == update->ntimestep && digest() == run_end_digest;
+  // during a run (restart N) the forces are the step's; the digest, a
+  // collective, only for write_restart between runs (the same on all ranks)
+  const bool valid = update->whichflag != 0 ||
+      (run_end_step == update->ntimestep && digest() == run_end_digest);
   if (comm->me != 0) return;
-  const double list[2] = {(in_run || after_run) ? 1.0 : 0.0, (double) update->ntimestep};
+  const double list[2] = {valid ? 1.0 : 0.0, (double) update->ntimestep};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), 2, fp);
