@@ -25,18 +25,16 @@ error against the measured points, and benchmarks/results/lattice_factor/
 summary.json.
 """
 import argparse
-import concurrent.futures as cf
 import json
 import math
 import os
 import subprocess
 import sys
 import tempfile
-import threading
 
 import numpy as np
 
-from sweep import load_runs as load    # noqa: E402  (one JSON-lines reader)
+from sweep import load_runs as load, run_all    # noqa: E402  (one JSON-lines reader, one pool)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(ROOT, "examples", "boundary-layer", "in.kfield")
@@ -93,21 +91,13 @@ def measure(args):
     todo = [g for g in grid() if key(*g) not in have]
     todo.sort(key=lambda g: g[4])    # small radii first: the fit can start early
     print(f"{len(todo)} runs to do, {args.jobs} at a time", flush=True)
-    lock = threading.Lock()
-    with tempfile.TemporaryDirectory() as tmp, cf.ThreadPoolExecutor(args.jobs) as pool, \
-            open(path, "a") as out:
-        futs = [pool.submit(run_one, args.launcher, *g, tmp) for g in todo]
-        for n, fut in enumerate(cf.as_completed(futs), 1):
-            try:
-                line = fut.result()
-            except RuntimeError as e:    # one bad case must not stop the grid
-                print(f"FAILED: {e}", file=sys.stderr, flush=True)
-                continue
-            with lock:
-                out.write(json.dumps(line) + "\n")
-                out.flush()
-            if n % 50 == 0 or n == len(todo):
-                print(f"[{n}/{len(todo)}] {line['key']}: alpha {line['alpha']:.5f}", flush=True)
+
+    def report(n, line):
+        if n % 50 == 0 or n == len(todo):
+            print(f"[{n}/{len(todo)}] {line['key']}: alpha {line['alpha']:.5f}", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        # one bad case must not stop the grid
+        run_all(todo, lambda g: run_one(args.launcher, *g, tmp), path, args.jobs, lambda g: key(*g), report)
     return 0
 
 

@@ -18,20 +18,17 @@ growth of 0.25 L beyond each tip (mode-I path, in d); beam: the kink over
 0.15 L (python/crack_path.py) against the MTS -41.4 deg.
 """
 import argparse
-import concurrent.futures as cf
 import json
-import math
 import os
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "benchmarks", "results", "orientation")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep import load_runs    # noqa: E402
+from sweep import load_runs, private_deck, run_all    # noqa: E402
 
 ANGLES = [("0", 0), ("PI/24", 1), ("PI/12", 2), ("PI/8", 3), ("PI/6", 4)]
 PAIRS = ["intact", "tip"]
@@ -84,7 +81,7 @@ def run_one(launcher, scene, Ld, phi, pairs, workdir):
     tmp = tempfile.mkdtemp(dir=workdir)
     result = os.path.join(tmp, "result.json")
     ruptures = os.path.join(tmp, "ruptures.txt")
-    deck = os.path.join(ROOT, DECKS[scene])
+    deck = private_deck(DECKS[scene], workdir)
     v = deck_vars(scene, Ld, phi, pairs, tmp)
     v.update(result=result, ruptures=ruptures)
     cmd = [launcher, "-in", deck, "-log", os.path.join(tmp, "log.lammps"), "-screen", "none"]
@@ -92,7 +89,8 @@ def run_one(launcher, scene, Ld, phi, pairs, workdir):
         cmd += ["-var", name, str(value)]
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     t0 = time.time()
-    p = subprocess.run(cmd, cwd=os.path.dirname(deck), capture_output=True, text=True, env=env)
+    p = subprocess.run(cmd, cwd=os.path.join(ROOT, os.path.dirname(DECKS[scene])), capture_output=True,
+                       text=True, env=env)
     if p.returncode != 0 or not os.path.exists(result):
         log = open(os.path.join(tmp, "log.lammps")).read()[-2000:] if os.path.exists(
             os.path.join(tmp, "log.lammps")) else p.stdout[-2000:]
@@ -153,20 +151,13 @@ def measure(args):
     have = load_runs(path)
     todo = [c for c in cases(args.sizes) if key(*c) not in have]
     print(f"{len(todo)} runs to do, {args.jobs} at a time", flush=True)
-    lock = threading.Lock()
-    with tempfile.TemporaryDirectory() as tmp, cf.ThreadPoolExecutor(args.jobs) as pool, \
-            open(path, "a") as out:
-        futs = {pool.submit(run_one, args.launcher, *c, tmp): c for c in todo}
-        for n, fut in enumerate(cf.as_completed(futs), 1):
-            try:
-                line = fut.result()
-            except RuntimeError as e:
-                print(f"[{n}/{len(todo)}] {key(*futs[fut])}: FAILED\n{e}", flush=True)
-                continue
-            with lock:
-                out.write(json.dumps(line) + "\n")
-                out.flush()
-            print(f"[{n}/{len(todo)}] {line['key']}: {summary(line)} ({line['wall_s']} s)", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for c in todo:    # the decks' private copies, before any case runs
+            private_deck(DECKS[c[0]], tmp)
+        failed = run_all(todo, lambda c: run_one(args.launcher, *c, tmp), path, args.jobs, lambda c: key(*c),
+                         lambda n, line: print(f"[{n}/{len(todo)}] {line['key']}: {summary(line)} "
+                                               f"({line['wall_s']} s)", flush=True))
+    return 1 if failed else 0
 
 
 def summary(r):

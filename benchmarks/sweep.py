@@ -117,6 +117,37 @@ def load_runs(path):
     return runs
 
 
+def private_deck(deck_rel, workdir):
+    """A private copy of a deck in workdir (LAMMPS reads its input as it goes,
+    so an edit during a sweep must not reach running cases); run it from the
+    deck's own folder, for its relative paths."""
+    deck = os.path.join(workdir, os.path.basename(os.path.dirname(deck_rel)) + "." + os.path.basename(deck_rel))
+    if not os.path.exists(deck):
+        shutil.copy(os.path.join(ROOT, deck_rel), deck)
+    return deck
+
+
+def run_all(todo, run, path, jobs, name, report):
+    """run(item) for every item of todo, jobs at a time; each JSON line is
+    appended to path as it comes (an interrupted sweep keeps what finished),
+    then report(n, line). A RuntimeError fails that item alone. Returns the
+    number of items that failed."""
+    failed = 0
+    with cf.ThreadPoolExecutor(max_workers=jobs) as pool, open(path, "a") as out:
+        futs = {pool.submit(run, item): item for item in todo}
+        for n, fut in enumerate(cf.as_completed(futs), 1):
+            try:
+                line = fut.result()
+            except RuntimeError as e:
+                failed += 1
+                print(f"FAILED {name(futs[fut])}: {e}", file=sys.stderr, flush=True)
+                continue
+            out.write(json.dumps(line) + "\n")
+            out.flush()
+            report(n, line)
+    return failed
+
+
 def run_one(args, case, transits, workdir):
     """Run the deck once; return its JSON result line with key, memory, command."""
     deck_rel, fixed = SCENES[case.scene]
