@@ -92,7 +92,7 @@ def measure(args):
     todo.sort(key=lambda g: g[4])    # small radii first: the fit can start early
     print(f"{len(todo)} runs to do, {args.jobs} at a time", flush=True)
 
-    def report(n, line):
+    def report(n, _, line):
         if n % 50 == 0 or n == len(todo):
             print(f"[{n}/{len(todo)}] {line['key']}: alpha {line['alpha']:.5f}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:

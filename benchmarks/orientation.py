@@ -155,7 +155,7 @@ def measure(args):
         for c in todo:    # the decks' private copies, before any case runs
             private_deck(DECKS[c[0]], tmp)
         failed = run_all(todo, lambda c: run_one(args.launcher, *c, tmp), path, args.jobs, lambda c: key(*c),
-                         lambda n, line: print(f"[{n}/{len(todo)}] {line['key']}: {summary(line)} "
+                         lambda n, _, line: print(f"[{n}/{len(todo)}] {line['key']}: {summary(line)} "
                                                f"({line['wall_s']} s)", flush=True))
     return 1 if failed else 0
 

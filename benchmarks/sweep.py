@@ -130,7 +130,7 @@ def private_deck(deck_rel, workdir):
 def run_all(todo, run, path, jobs, name, report):
     """run(item) for every item of todo, jobs at a time; each JSON line is
     appended to path as it comes (an interrupted sweep keeps what finished),
-    then report(n, line). A RuntimeError fails that item alone. Returns the
+    then report(n, item, line). A RuntimeError fails that item alone. Returns the
     number of items that failed."""
     failed = 0
     with cf.ThreadPoolExecutor(max_workers=jobs) as pool, open(path, "a") as out:
@@ -144,7 +144,7 @@ def run_all(todo, run, path, jobs, name, report):
                 continue
             out.write(json.dumps(line) + "\n")
             out.flush()
-            report(n, line)
+            report(n, futs[fut], line)
     return failed
 
 
@@ -361,20 +361,8 @@ def cmd_run(args):
         src = os.path.join(ROOT, SCENES[scene][0])
         shutil.copy(src, os.path.join(workdir, scene + "." + os.path.basename(src)))
     progress = Progress(todo)
-    failed = 0
-    with cf.ThreadPoolExecutor(max_workers=args.jobs) as pool, open(runs_path, "a") as out:
-        futs = {pool.submit(run_one, args, c, t, workdir): (c, t) for c, t in todo}
-        for fut in cf.as_completed(futs):
-            c, t = futs[fut]
-            try:
-                line = fut.result()
-            except RuntimeError as e:
-                failed += 1
-                print(f"FAILED {c.key(t)}: {e}", file=sys.stderr, flush=True)
-                continue
-            out.write(json.dumps(line) + "\n")
-            out.flush()
-            progress.finished(c, t, line)
+    failed = run_all(todo, lambda ct: run_one(args, ct[0], ct[1], workdir), runs_path, args.jobs,
+                     lambda ct: ct[0].key(ct[1]), lambda n, ct, line: progress.finished(ct[0], ct[1], line))
     shutil.rmtree(workdir, ignore_errors=True)
     print(f"done in {(time.time() - progress.start) / 60:.1f} min, {failed} failed; "
           f"results in {os.path.relpath(runs_path, ROOT)}")
