@@ -53,7 +53,9 @@ template <class Bond> double gap_between(const Bond &a, const Bond &b)
 // with one broken bond, from the mean stress of the disk's intact pairs:
 // the crack has entered the pair's triangle through the broken bond, and the
 // pair stands for the segment that continues it across the intact one.
-enum class PairSet { INTACT, ANY, TIP };
+// TRACK: pairs of two intact bonds in triangles no crack has entered, and
+// the crack tips of brittle/quasistatic (brittle_crack_tracker.h).
+enum class PairSet { INTACT, ANY, TIP, TRACK };
 
 // For every pair the criterion evaluates, visit(i, j, c, o): i and j the
 // pair's bonds (j counter-clockwise from i), c the one that breaks when the
@@ -63,7 +65,7 @@ enum class PairSet { INTACT, ANY, TIP };
 template <class Bond, class TagOf, class Visit>
 void for_each_pair(const Bond *bonds, int n, PairSet set, TagOf tag_of, Visit visit)
 {
-  const bool intact_only = set == PairSet::INTACT;
+  const bool intact_only = set == PairSet::INTACT || set == PairSet::TRACK;
   if (n < 2) return;
   int order[MAX_DISK_BONDS];
   const int nb = sort_by_angle(bonds, n, order);

@@ -7,6 +7,7 @@
 
 #include "bond_brittle.h"
 #include "brittle_disk_pairs.h"
+#include "brittle_tip_rule.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
 #include "fix_brittle_break.h"
@@ -64,6 +65,12 @@ BrittleStaticLattice::BrittleStaticLattice(std::vector<Disk> disks, std::vector<
   in_group.assign(n, 0);
   for (int k = 0; k < n; k++) in_group[k] = (disk[k].mask & fix->groupbit) != 0;
   held = imposed;
+  if (fix->pair_set() == PairSet::TRACK) {
+    std::vector<int> ends(2 * nb);
+    for (int b = 0; b < nb; b++) ends[2 * b] = link[b].a, ends[2 * b + 1] = link[b].b;
+    tracker.reset(new CrackTracker(xy, ends));
+    xy0 = xy;
+  }
   sys.reset(new StaticSystem(n, std::move(rows), std::move(imposed), std::move(xy), options));
 }
 
@@ -85,6 +92,10 @@ double BrittleStaticLattice::line_dt(int b) const
 
 void BrittleStaticLattice::break_bond(int b)
 {
+  if (tracker) {
+    const auto a = advancing.find(b);
+    if (a != advancing.end()) tracker->store(b, a->second);
+  }
   link[b].flags |= BrittleState::BROKEN | (fix->keeps_contact() ? 0 : BrittleState::NO_CONTACT);
   sys->break_bond(b, fix->keeps_contact());
 }
@@ -116,6 +127,33 @@ void BrittleStaticLattice::solve()
   forces = sys->nodal_forces();
 }
 
+/* ----------------------------------------------------------------------
+   pairs track: every crack tip that can advance (brittle_tip_rule.h)
+   reaches K_IC at K_eq; the ideal line of its advance is kept for the
+   exit edge, should it break
+------------------------------------------------------------------------- */
+
+void BrittleStaticLattice::track_tips(std::vector<Critical> &found, double &top)
+{
+  advancing.clear();
+  tip_K.clear();
+  const auto &tri = tracker->triangles();
+  auto material = [&](int t) {
+    int type = 0;
+    for (int e : tri[t].e) type = std::max(type, link[e].type);
+    return TipMaterial{bond->youngs_modulus(type), bond->poisson_ratio(type), 2.0 * disk[tri[t].v[0]].radius};
+  };
+  for (const TipAdvance &a : evaluate_tips(*tracker, xy0, displacement, fix->tip_domain(), material)) {
+    tip_K.push_back({a.triangle, a.K_I, a.K_II});
+    const int exit = a.advance.exit;
+    if (exit < 0 || a.kink.K_eq <= 0.0) continue;
+    advancing[exit] = a.advance.line;
+    const double kic = fix->material_toughness(link[exit].type);
+    found.push_back({kic / a.kink.K_eq, a.kink.K_eq, exit, link[exit].a, link[exit].b});
+    top = std::max(top, a.kink.K_eq);
+  }
+}
+
 std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures()
 {
   solve();
@@ -125,6 +163,14 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
   double top = 0.0;
   std::vector<BondBrittle::DiskBond> mine;
   std::vector<int> which;
+  const bool track = tracker != nullptr;
+  const PairSet set = track ? PairSet::INTACT : fix->pair_set();
+  if (track) {
+    std::vector<char> broken(link.size());
+    for (size_t b = 0; b < link.size(); b++)
+      broken[b] = link[b].type <= 0 || (link[b].flags & BrittleState::BROKEN);
+    tracker->update(broken);
+  }
   for (int k = 0; k < n; k++) {
     if (!in_group[k] || sys->dropped_disk(k)) continue;
     mine.clear();
@@ -171,8 +217,14 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
       }
       return pc;
     };
-    for_each_pair_stress(mine.data(), (int) mine.size(), fix->pair_set(), tag_of, sample_of,
-                         constants_of, [&](int, int, int c, int o, const PairStress &p) {
+    for_each_pair_stress(mine.data(), (int) mine.size(), set, tag_of, sample_of,
+                         constants_of, [&](int i, int j, int c, int o, const PairStress &p) {
+                           // pairs track: a pair of a triangle a crack has
+                           // entered belongs to the tip rule
+                           if (track) {
+                             const int t = tracker->triangle_of(k, mine[i].partner, mine[j].partner);
+                             if (t >= 0 && tracker->broken_edges(t) > 0) return;
+                           }
                            const double K1 = p.K_tt;
                            const double kic = fix->toughness(mine[c].type);
                            ratio_unit[k] = std::max(ratio_unit[k], K1 / kic);
@@ -180,6 +232,7 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
                            top = std::max(top, K1);
                   });
   }
+  if (track) track_tips(found, top);
   // a K_tt this far below the first solve's largest is round-off: a body
   // cut through, or unloaded, has no pair in tension
   if (k_scale == 0.0) k_scale = top;
@@ -221,4 +274,15 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
     }
   now.swap(once);
   return now;
+}
+
+std::vector<double> BrittleStaticLattice::tip_intensities() const
+{
+  std::vector<double> out;
+  if (!tracker) return out;
+  for (const TipK &k : tip_K) {
+    const auto &t = tracker->triangles()[k.triangle];
+    out.insert(out.end(), {t.cx, t.cy, k.K_I, k.K_II});
+  }
+  return out;
 }

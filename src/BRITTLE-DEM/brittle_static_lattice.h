@@ -12,9 +12,11 @@
 #define LMP_BRITTLE_STATIC_LATTICE_H
 
 #include "brittle_contact_law.h"
+#include "brittle_crack_tracker.h"
 #include "brittle_static_system.h"
 #include "lmptype.h"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -59,6 +61,9 @@ class BrittleStaticLattice {
   void solve();
   // per disk, the largest K_tt / (alpha K_IC) of its pairs at unit load, at the last solve
   const std::vector<double> &ratios() const { return ratio_unit; }
+  // pairs track: every tip's K_I, K_II at unit load, at the last solve, as
+  // (centroid x, y, K_I, K_II)
+  std::vector<double> tip_intensities() const;
   void break_bond(int b);    // with a contact if the fix keeps contacts
 
   const std::vector<double> &u() const { return displacement; }
@@ -82,6 +87,18 @@ class BrittleStaticLattice {
   std::vector<char> in_group;
   std::vector<double> held;    // the imposed displacements at unit load
   double k_scale = 0.0;        // the largest K_tt at unit load of the first solve
+  // pairs track: the lattice's triangles and crack tips, and the ideal
+  // lines of the advances found by the last next_ruptures, by exit link
+  std::unique_ptr<BrittleDEM::CrackTracker> tracker;
+  std::map<int, BrittleDEM::CrackTracker::Line> advancing;
+  struct TipK {
+    int triangle;
+    double K_I, K_II;    // at unit load
+  };
+  std::vector<TipK> tip_K;    // of the last next_ruptures
+
+  std::vector<double> xy0;    // the disks' positions (pairs track)
+  void track_tips(std::vector<Critical> &found, double &top);
 
   double line_dn(int b) const;
   double line_dt(int b) const;

@@ -15,6 +15,7 @@
 #include "force.h"
 #include "memory.h"
 #include "update.h"
+#include "utils.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,9 +108,18 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       if (strcmp(arg[iarg + 1], "intact") == 0) pairs = PairSet::INTACT;
       else if (strcmp(arg[iarg + 1], "any") == 0) pairs = PairSet::ANY;
       else if (strcmp(arg[iarg + 1], "tip") == 0) pairs = PairSet::TIP;
+      else if (strcmp(arg[iarg + 1], "track") == 0) pairs = PairSet::TRACK;
       else
-        error->all(FLERR, "Fix brittle/break: pairs must be intact, any or tip, got {}", arg[iarg + 1]);
+        error->all(FLERR, "Fix brittle/break: pairs must be intact, any, tip or track, got {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "tip_domain") {
+      need(2);
+      tip_size.r_in = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      tip_size.r_out = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (tip_size.r_in <= 0.0 || tip_size.r_out <= tip_size.r_in)
+        error->all(FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
     } else if (key == "file") {
       need(1);
       file = arg[iarg + 1];
@@ -222,6 +232,9 @@ void FixBrittleBreak::open_record()
 // outputs at the start of a run, without breaking
 void FixBrittleBreak::setup(int)
 {
+  if (pairs == PairSet::TRACK && update->nsteps > 0)
+    error->all(FLERR, "Fix brittle/break: pairs track is implemented in brittle/quasistatic only; "
+                      "use pairs tip or intact in a run");
   check(false);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
   lattice_checked = true;

@@ -16,6 +16,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 
 #include "brittle_disk_pairs.h"
 #include "brittle_state.h"
+#include "brittle_tip_rule.h"
 #include "fix.h"
 
 #include <cstdio>
@@ -57,6 +58,10 @@ class FixBrittleBreak : public Fix {
   // the toughness the criterion compares K_tt with: alpha K_IC (alpha = 1
   // without lattice_factor), set at init
   double toughness(int type) const { return kic_eff[type]; }
+  // K_IC itself, which pairs track's crack tips compare their K with
+  double material_toughness(int type) const { return kic[type]; }
+  // pairs track: the annulus of the tips' interaction integral, in d
+  const BrittleDEM::TipDomainSize &tip_domain() const { return tip_size; }
   bool breaks_worst_only() const { return rule == WORST; }
   BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
@@ -77,6 +82,7 @@ class FixBrittleBreak : public Fix {
   Rule rule;
   int contact;
   BrittleDEM::PairSet pairs;    // the pairs evaluated (keyword pairs)
+  BrittleDEM::TipDomainSize tip_size;    // keyword tip_domain
   FileMode file_mode;
   bool restarted;         // the fix's state came from a restart file
   bool lattice_checked;   // warn_about_lattice() has run

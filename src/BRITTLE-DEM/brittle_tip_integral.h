@@ -1,0 +1,68 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: the stress intensity factors K_I and K_II of a crack tip in
+   the lattice, by the interaction integral (Yau, Wang & Corten 1980) in
+   its domain form (Moran & Shih 1987), plane stress.
+
+   The lattice is elastically the isotropic continuum E, nu (MODEL.md 2):
+   in each intact lattice triangle the linear interpolation of the disks'
+   displacements gives the strain, Hooke's law the stress. With the
+   auxiliary Williams field of mode m (K_m = 1) about the tip,
+     M_m = sum over triangles of the area times
+           (s_ij u^aux_i,1 + s^aux_ij u_i,1 - s_ik e^aux_ik delta_1j) q_,j,
+   K_m = E M_m / 2, in the tip's frame (x1 along the crack's direction).
+   q is 1 within r_in of the tip and falls linearly to 0 at r_out (nodal
+   values, interpolated). The domain integral does not need the tip's
+   exact position within r_in: it reads the K of the far field, so the
+   lattice's configuration at the tip does not enter. Triangles that the
+   crack crosses are left out (their strain spans the opening). No LAMMPS
+   types.
+------------------------------------------------------------------------- */
+
+#ifndef BRITTLE_TIP_INTEGRAL_H
+#define BRITTLE_TIP_INTEGRAL_H
+
+namespace BrittleDEM {
+
+struct TipFrame {
+  double x, y;      // the tip
+  double tx, ty;    // the crack's direction (unit)
+};
+
+struct TipDomain {
+  double r_in, r_out;    // q = 1 within r_in, 0 beyond r_out
+};
+
+// one lattice triangle: its corners' positions and displacements
+struct TipTriangle {
+  double x[3], y[3];
+  double ux[3], uy[3];
+};
+
+struct TipIntensity {
+  double K_I, K_II;
+};
+
+class TipIntegral {
+ public:
+  TipIntegral(const TipFrame &tip, const TipDomain &domain, double E, double nu);
+  void add(const TipTriangle &t) { add(t, t); }
+  // a triangle the crack crosses, whose own displacements span the opening:
+  // its area and q from t, its strain from an intact neighbour 'field'
+  void add(const TipTriangle &t, const TipTriangle &field);
+  TipIntensity result() const;
+
+ private:
+  TipFrame f;
+  TipDomain dom;
+  double E, nu, mu, kappa;
+  double M[2] = {0.0, 0.0};
+
+  double q_of(double x1, double x2) const;
+  // gradient of the auxiliary displacement of mode m at (x1, x2), tip frame
+  void aux_gradient(int m, double x1, double x2, double g[2][2]) const;
+  void aux_displacement(int m, double x1, double x2, double &u1, double &u2) const;
+};
+
+}    // namespace BrittleDEM
+
+#endif

@@ -1,0 +1,66 @@
+/* ----------------------------------------------------------------------
+   BRITTLE-DEM: the crack-tip rule of pairs track (brittle_tip_rule.h)
+------------------------------------------------------------------------- */
+
+#include "brittle_tip_rule.h"
+
+#include "brittle_tip_integral.h"
+
+#include <cmath>
+
+using namespace BrittleDEM;
+
+namespace {
+TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &xy,
+                    const std::vector<double> &u)
+{
+  TipTriangle c;
+  for (int a = 0; a < 3; a++) {
+    const int v = t.v[a];
+    c.x[a] = xy[2 * v];
+    c.y[a] = xy[2 * v + 1];
+    c.ux[a] = u[3 * v];
+    c.uy[a] = u[3 * v + 1];
+  }
+  return c;
+}
+}    // namespace
+
+std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
+                                                  const std::vector<double> &xy,
+                                                  const std::vector<double> &u,
+                                                  const TipDomainSize &size,
+                                                  const std::function<TipMaterial(int)> &material)
+{
+  std::vector<TipAdvance> out;
+  std::vector<int> near;
+  const auto &tri = tracker.triangles();
+  for (int t = 0; t < (int) tri.size(); t++) {
+    if (tracker.broken_edges(t) != 1) continue;
+    const CrackTracker::Line l = tracker.line_at(t);
+    const TipMaterial m = material(t);
+    TipIntegral integral({l.px, l.py, l.tx, l.ty}, {size.r_in * m.d, size.r_out * m.d}, m.E, m.nu);
+    // every triangle with a corner in the annulus: centroids within r_out + d
+    tracker.triangles_near(l.px, l.py, (size.r_out + 1.0) * m.d, near);
+    for (int o : near) {
+      const int nb = tracker.broken_edges(o);
+      if (nb == 0) {
+        integral.add(corners(tri[o], xy, u));
+      } else if (nb == 2) {
+        // crossed by the crack: its own corners span the opening, so its
+        // strain is the intact triangle's across its intact edge
+        const int n = tracker.intact_neighbour(o);
+        if (n >= 0) integral.add(corners(tri[o], xy, u), corners(tri[n], xy, u));
+      }
+    }
+    const TipIntensity K = integral.result();
+    TipAdvance a{t, K.K_I, K.K_II, {0.0, 0.0}, {-1, l}};
+    if (K.K_I > 0.0) {
+      a.kink = mts_kink(K.K_I, K.K_II);
+      const double c = std::cos(a.kink.theta), s = std::sin(a.kink.theta);
+      a.advance = tracker.advance(t, l, c * l.tx - s * l.ty, s * l.tx + c * l.ty);
+    }
+    out.push_back(a);
+  }
+  return out;
+}

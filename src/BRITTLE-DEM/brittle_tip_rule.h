@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: the crack-tip rule of pairs track (brittle/quasistatic).
+
+   At every crack tip of the tracker (a triangle with one broken edge):
+   - K_I and K_II by the interaction integral over the annulus r_in..r_out
+     (in disk diameters) about the tip's ideal point, in the frame of its
+     ideal line (brittle_tip_integral.h);
+   - the kink theta_c and K_eq of the maximum tangential stress criterion
+     (brittle_mts.h);
+   - the edge the tip breaks when K_eq reaches K_IC: the exit that keeps
+     the lattice path nearest the ideal line turned by theta_c
+     (brittle_crack_tracker.h).
+   The tip reads K itself, so no lattice factor enters, and nothing in it
+   depends on how the lattice lies but the path's staircase. No LAMMPS
+   types.
+------------------------------------------------------------------------- */
+
+#ifndef BRITTLE_TIP_RULE_H
+#define BRITTLE_TIP_RULE_H
+
+#include "brittle_crack_tracker.h"
+#include "brittle_mts.h"
+
+#include <functional>
+#include <vector>
+
+namespace BrittleDEM {
+
+struct TipDomainSize {
+  double r_in = 2.0, r_out = 6.0;    // in disk diameters
+};
+
+struct TipMaterial {
+  double E, nu;    // of the lattice (plane stress)
+  double d;        // disk diameter
+};
+
+struct TipAdvance {
+  int triangle;     // the tip
+  double K_I, K_II;
+  MtsKink kink;     // meaningful where K_I > 0
+  CrackTracker::Advance advance;    // exit < 0: the tip cannot advance
+};
+
+// xy: 2 per disk; u: 3 per disk (ux, uy, rotation); material(t): tip t's
+std::vector<TipAdvance> evaluate_tips(const CrackTracker &tracker, const std::vector<double> &xy,
+                                      const std::vector<double> &u, const TipDomainSize &size,
+                                      const std::function<TipMaterial(int)> &material);
+
+}    // namespace BrittleDEM
+
+#endif
