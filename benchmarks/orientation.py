@@ -31,7 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sweep import load_runs, private_deck, run_all    # noqa: E402
 
 ANGLES = [("0", 0), ("PI/24", 1), ("PI/12", 2), ("PI/8", 3), ("PI/6", 4)]
-PAIRS = ["intact", "tip"]
+PAIRS = ["intact", "tip", "track"]
 MTS_KINK = -41.4
 DECKS = {"mt": "examples/tension-panel/in.panel", "dent": "examples/tension-panel/in.panel",
          "beam": "examples/beam/in.beam", "biaxial": "examples/biaxial/in.biaxial",
@@ -109,7 +109,10 @@ def run_one(launcher, scene, Ld, phi, pairs, workdir):
 
 def panel_path_deviation(ruptures, log, scene, Ld):
     """Largest distance (in d) of a rupture midpoint from the crack line, over the
-    ruptures within 0.25 L of growth beyond a tip; None if the crack grew less."""
+    ruptures within 0.25 L of growth beyond a tip, while the crack is a mode-I crack:
+    before the first crack has cut through the body (come within 2 d of a side
+    of an MT panel, or of the other notch's tip of a DENT panel); after that the remaining
+    ligament bends, and its crack is mixed-mode. None if no tip grew 0.2 L by then."""
     yc, cracks = None, []
     with open(log) as f:
         for line in f:
@@ -134,14 +137,18 @@ def panel_path_deviation(ruptures, log, scene, Ld):
                 rows.append((float(w[3]), float(w[4])))
     worst, reach = 0.0, [0.0, 0.0]
     for x, y in rows:
+        # through: within 2 d (the tip's zone) of an MT panel's side, or of a
+        # DENT panel's other notch tip
+        if (scene == "mt" and (x < 2.0 or x > L - 2.0)) or (scene == "dent" and (x < xl + 2.0 or x > xr - 2.0)):
+            break
         # growth beyond the tips: mt grows outwards from xl, xr; dent inwards
         beyond = (xl - x, x - xr) if scene == "mt" else (x - xl, xr - x)
         for side in (0, 1):
             if 0.0 < beyond[side] <= 0.25 * L:
                 worst = max(worst, abs(y - yc))
                 reach[side] = max(reach[side], beyond[side])
-    if min(reach) < 0.2 * L:
-        return None    # the crack did not grow far enough on both sides
+    if max(reach) < 0.2 * L:
+        return None    # no tip grew far enough before the body was cut through
     return round(worst, 4)
 
 

@@ -357,3 +357,10 @@ endif()
 add_test(NAME data_file_long_rows_refused COMMAND ${LMP} -log none -in ${DECKS}/in.data_rows -var size 8)
 set_tests_properties(data_file_long_rows_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "ERROR: (Incorrect format in BRITTLE_STATE section|Bond brittle: the two atoms of bond [0-9]+-[0-9]+ hold different states)")
+
+# pairs track's pieces against exact answers: MTS kink, interaction
+# integral, the tracker's exits
+add_executable(test_tip_rule test_tip_rule.cpp)
+target_link_libraries(test_tip_rule PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_tip_rule PRIVATE -Wall -Wextra)
+add_test(NAME tip_rule COMMAND test_tip_rule)

@@ -170,9 +170,23 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
     for (size_t b = 0; b < link.size(); b++)
       broken[b] = link[b].type <= 0 || (link[b].flags & BrittleState::BROKEN);
     tracker->update(broken);
+    // disks within r_in of a tip lie in its singular field, which the tip's
+    // K governs: their pairs do not also nucleate a crack there
+    const double r_in = fix->tip_domain().r_in;
+    const auto &tri = tracker->triangles();
+    near_tip.assign(n, 0);
+    std::vector<int> close;
+    for (int t = 0; t < (int) tri.size(); t++) {
+      if (tracker->broken_edges(t) != 1) continue;
+      const CrackTracker::Line l = tracker->line_at(t);
+      const double r = r_in * 2.0 * disk[tri[t].v[0]].radius;
+      for (int k = 0; k < n; k++)
+        if (std::hypot(disk[k].x - l.px, disk[k].y - l.py) < r) near_tip[k] = 1;
+    }
   }
   for (int k = 0; k < n; k++) {
     if (!in_group[k] || sys->dropped_disk(k)) continue;
+    if (track && near_tip[k]) continue;
     mine.clear();
     which.clear();
     int nmine = 0;

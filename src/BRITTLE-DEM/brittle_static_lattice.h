@@ -98,6 +98,7 @@ class BrittleStaticLattice {
   std::vector<TipK> tip_K;    // of the last next_ruptures
 
   std::vector<double> xy0;    // the disks' positions (pairs track)
+  std::vector<char> near_tip;    // disks within r_in of a tip (pairs track)
   void track_tips(std::vector<Critical> &found, double &top);
 
   double line_dn(int b) const;
