@@ -167,7 +167,11 @@ add_test(NAME fix_brittle_break COMMAND test_fix_brittle_break)
 bad_input(break_needs_kic "-var;fixbreak;fix b all brittle/break 1" "ERROR: Illegal fix brittle/break command")
 bad_input(break_kic_negative "-var;fixbreak;fix b all brittle/break 1 kic -1" "ERROR: Fix brittle/break: kic = -1 must be finite and > 0")
 bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "ERROR: Fix brittle/break: rule must be all or worst, got some")
-bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both" "ERROR: Fix brittle/break: pairs must be intact, any or tip, got both")
+bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both" "ERROR: Fix brittle/break: pairs must be intact, any, tip or track, got both")
+bad_input(break_tip_domain "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_domain 3 2"
+  "ERROR: Fix brittle/break: tip_domain needs 0 < r_in < r_out \\(in disk diameters\\), got 3 2")
+bad_input(break_track_in_a_run "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track;-var;steps;5"
+  "ERROR: Fix brittle/break: pairs track is implemented in brittle/quasistatic only; use pairs tip or intact in a run")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
@@ -235,6 +239,9 @@ if(python_found)
   add_test(NAME orientation_pairs_tip
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_orientation.py ${LMP} ${CMAKE_SOURCE_DIR})
   set_tests_properties(orientation_pairs_tip PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME orientation_pairs_track
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_tip_track.py ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(orientation_pairs_track PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # examples/hole at a general angle: builds, grows, and its path tool reports
 add_test(NAME example_hole

@@ -83,6 +83,12 @@ TEST(MtsKink, ModeIILimit)
   const MtsKink k = mts_kink(1e-9, 1.0);
   EXPECT_NEAR(k.theta, -std::acos(1.0 / 3.0), 1e-6);
   EXPECT_NEAR(k.K_eq, 2.0 / std::sqrt(3.0), 1e-6);
+  // a closed tip (K_I <= 0, faces in frictionless contact) is in pure mode II
+  for (double KI : {0.0, -0.5}) {
+    const MtsKink c = mts_kink(KI, -2.0);
+    EXPECT_NEAR(c.theta, std::acos(1.0 / 3.0), 1e-12);
+    EXPECT_NEAR(c.K_eq, 4.0 / std::sqrt(3.0), 1e-12);
+  }
 }
 
 // A uniform stress along the crack (the T-stress) has no K: its traction on

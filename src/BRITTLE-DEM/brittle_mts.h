@@ -19,10 +19,15 @@ struct MtsKink {
   double K_eq;     // the hoop stress intensity along theta
 };
 
-// K_I > 0 required (an opening tip); K_II of either sign
+// K_II of either sign. K_I <= 0 is a closed tip: its faces in contact
+// (frictionless) carry the compression, so it kinks as in pure mode II.
 inline MtsKink mts_kink(double K_I, double K_II)
 {
   if (K_II == 0.0) return {0.0, K_I};
+  if (K_I <= 0.0) {
+    const double theta = -std::copysign(std::acos(1.0 / 3.0), K_II);
+    return {theta, -1.5 * K_II * std::cos(0.5 * theta) * std::sin(theta)};
+  }
   // d(sigma_theta)/d(theta) = 0: K_I sin(theta) + K_II (3 cos(theta) - 1) = 0,
   // the root with the hoop stress a maximum
   const double r = K_II / K_I;

@@ -55,7 +55,7 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
     }
     const TipIntensity K = integral.result();
     TipAdvance a{t, K.K_I, K.K_II, {0.0, 0.0}, {-1, l}};
-    if (K.K_I > 0.0) {
+    if (K.K_I > 0.0 || K.K_II != 0.0) {
       a.kink = mts_kink(K.K_I, K.K_II);
       const double c = std::cos(a.kink.theta), s = std::sin(a.kink.theta);
       a.advance = tracker.advance(t, l, c * l.tx - s * l.ty, s * l.tx + c * l.ty);
