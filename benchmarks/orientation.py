@@ -136,10 +136,14 @@ def panel_path_deviation(ruptures, log, scene, Ld):
                 w = line.split()
                 rows.append((float(w[3]), float(w[4])))
     worst, reach = 0.0, [0.0, 0.0]
+    front = [xl, xr]    # the two crack fronts; a rupture moves the nearer one
     for x, y in rows:
-        # through: within 2 d (the tip's zone) of an MT panel's side, or of a
-        # DENT panel's other notch tip
-        if (scene == "mt" and (x < 2.0 or x > L - 2.0)) or (scene == "dent" and (x < xl + 2.0 or x > xr - 2.0)):
+        side = 0 if abs(x - front[0]) <= abs(x - front[1]) else 1
+        front[side] = (min if (scene == "mt") == (side == 0) else max)(front[side], x)
+        # through: a front within 2 d (the tip's zone) of an MT panel's side,
+        # or of the other front of a DENT panel
+        if (scene == "mt" and (front[0] < 2.0 or front[1] > L - 2.0)) or (
+                scene == "dent" and front[1] - front[0] < 2.0):
             break
         # growth beyond the tips: mt grows outwards from xl, xr; dent inwards
         beyond = (xl - x, x - xr) if scene == "mt" else (x - xl, xr - x)

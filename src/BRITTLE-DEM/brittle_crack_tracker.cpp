@@ -207,6 +207,28 @@ CrackTracker::Line CrackTracker::line_at(int t, int max_walk) const
   return l;
 }
 
+double CrackTracker::crack_length_behind(int t, double enough) const
+{
+  const int entry = entry_of(t);
+  // across the entry edge: half the way to the next centroid at least
+  const int q = tri[t].e[0] == entry ? 0 : tri[t].e[1] == entry ? 1 : 2;
+  double bx, by;
+  beyond(t, q, bx, by);
+  double length = 0.5 * std::hypot(tri[t].cx - bx, tri[t].cy - by);
+  int came = entry, prev = t, cur = other_triangle(entry, t);
+  while (cur >= 0 && length < enough) {
+    length += std::hypot(tri[cur].cx - tri[prev].cx, tri[cur].cy - tri[prev].cy);
+    if (nbroken[cur] != 2) break;    // the other end of the crack, or a branch
+    int next_edge = -1;
+    for (int e : tri[cur].e)
+      if (e != came && is_broken[e]) next_edge = e;
+    came = next_edge;
+    prev = cur;
+    cur = other_triangle(next_edge, cur);
+  }
+  return length;
+}
+
 CrackTracker::Advance CrackTracker::advance(int t, const Line &at, double dx, double dy) const
 {
   Advance best{-1, at};

@@ -55,6 +55,9 @@ class CrackTracker {
   // triangles the crack crossed (the tip's included); max_walk <= 0: the
   // line stored for its entry edge, else fitted to up to 64
   Line line_at(int t, int max_walk = 0) const;
+  // the length of the crack behind tip t along its triangles' centroids,
+  // counted up to 'enough'
+  double crack_length_behind(int t, double enough) const;
   // the exit of tip t along direction (dx, dy) from its ideal line
   Advance advance(int t, const Line &at, double dx, double dy) const;
   // keep the line of an advance for its exit link

@@ -6,6 +6,7 @@
 
 #include "brittle_tip_integral.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace BrittleDEM;
@@ -39,9 +40,13 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
     if (tracker.broken_edges(t) != 1) continue;
     const CrackTracker::Line l = tracker.line_at(t);
     const TipMaterial m = material(t);
-    TipIntegral integral({l.px, l.py, l.tx, l.ty}, {size.r_in * m.d, size.r_out * m.d}, m.E, m.nu);
+    const double behind = tracker.crack_length_behind(t, size.r_out * m.d);
+    // at least the first ring of triangles around the tip (1.5 d)
+    const double shrink = std::max(std::min(1.0, behind / (size.r_out * m.d)), 1.5 / size.r_out);
+    const double r_in = shrink * size.r_in * m.d, r_out = shrink * size.r_out * m.d;
+    TipIntegral integral({l.px, l.py, l.tx, l.ty}, {r_in, r_out}, m.E, m.nu);
     // every triangle with a corner in the annulus: centroids within r_out + d
-    tracker.triangles_near(l.px, l.py, (size.r_out + 1.0) * m.d, near);
+    tracker.triangles_near(l.px, l.py, r_out + m.d, near);
     for (int o : near) {
       const int nb = tracker.broken_edges(o);
       if (nb == 0) {
