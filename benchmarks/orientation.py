@@ -38,6 +38,10 @@ DECKS = {"mt": "examples/tension-panel/in.panel", "dent": "examples/tension-pane
          "hole": "examples/hole/in.hole"}
 HOLE_RADII = (10, 20)    # the hole's cases: its radius in d in place of L/d
 BIAXIAL_KINK = -70.5    # MTS, pure mode II
+# the beam's MTS kink from its K_II/K_I = 0.355 measured by the interaction
+# integral (pairs track, L/d 176, domains 2-6, 4-12 and 8-24 d: 0.359, 0.356,
+# 0.354), against MODEL.md 5.2's 0.529 from the paper's formulas
+BEAM_KINK_MEASURED = -32.7
 
 
 def key(scene, Ld, phi, pairs):
@@ -258,13 +262,15 @@ def section(out, sizes):
     heads = " | ".join(f"phi = {phi}" for phi, _ in ANGLES)
     L = ["", "## Orientation", "",
          "The panels and the beam at the lattice angles phi = k pi/24, k = 0..4, with the exact "
-         "quasi-static solver, for fix brittle/break's `pairs intact` (the paper's criterion) and "
-         "`pairs tip` (a pair with one broken bond reads its disk's mean stress; "
-         "`doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/orientation.py run` then "
-         "`report`. Panels: the peak Sigma_max sqrt(L)/K_IC, then (its deviation from phi = 0; "
+         "quasi-static solver, for fix brittle/break's `pairs intact` (the paper's criterion), "
+         "`pairs tip` (a pair with one broken bond reads its disk's mean stress) and `pairs track` "
+         "(crack tips by the interaction integral and the MTS criterion, exits along the ideal "
+         "line; `doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/orientation.py run` "
+         "then `report`. Panels: the peak Sigma_max sqrt(L)/K_IC, then (its deviation from phi = 0; "
          "peak over first rupture - 1, an arrest where large; the largest distance in d of a "
-         "rupture from the crack line over 0.25 L of growth beyond each tip, - where the run "
-         "stopped earlier: L/d 176 runs stop at 0.9 of the peak).", "",
+         "rupture from the crack line over 0.25 L of growth beyond a tip while the crack is in "
+         "mode I, i.e. until a front comes within 2 d of cutting the body through; - where no tip "
+         "grew 0.2 L by then or the run stopped earlier: L/d 176 runs stop at 0.9 of the peak).", "",
          "![strength and kink against phi](benchmarks/results/orientation/orientation.png)", "",
          f"| case | pairs | L/d | {heads} |", "|---|---|---|" + "---|" * len(ANGLES)]
     for scene in ("mt", "dent"):
@@ -281,7 +287,9 @@ def section(out, sizes):
                     cells.append(f"{p['value']:.4f} ({100 * p['vs_phi0']:+.1f}%; "
                                  f"{100 * (p['peak_over_first'] - 1):+.1f}%; {dev})")
                 L.append(f"| {scene.upper()} 4/22 | {pairs} | {Ld} | " + " | ".join(cells) + " |")
-    L += ["", f"Beam: the kink over 0.15 L in degrees (MTS {MTS_KINK}), then (P_max/P_ref).", "",
+    L += ["", f"Beam: the kink over 0.15 L in degrees (MTS {MTS_KINK} from MODEL.md 5.2's K formulas; "
+          f"{BEAM_KINK_MEASURED} from the K_II/K_I that the interaction integral measures on this "
+          "geometry), then (P_max/P_ref).", "",
           f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
         for Ld in sizes:
@@ -330,7 +338,7 @@ def figure(out, sizes):
     import matplotlib.pyplot as plt
     deg = {phi: 7.5 * k for phi, k in ANGLES}
     fig, axs = plt.subplots(1, 3, figsize=(15, 4.5))
-    styles = {"intact": "--", "tip": "-"}
+    styles = {"intact": "--", "tip": ":", "track": "-"}
     for ax, scene in zip(axs[:2], ("mt", "dent")):
         for pairs in PAIRS:
             for Ld in sizes:
@@ -354,7 +362,9 @@ def figure(out, sizes):
             if pts:
                 pts.sort()
                 ax.plot(*zip(*pts), styles[pairs], marker="o", label=f"pairs {pairs}, L/d {Ld}")
-    ax.axhspan(MTS_KINK - 5, MTS_KINK + 5, color="0.85", label="MTS -41.4 +/- 5")
+    ax.axhspan(MTS_KINK - 5, MTS_KINK + 5, color="0.85", label="MTS -41.4 +/- 5 (MODEL.md 5.2)")
+    ax.axhline(BEAM_KINK_MEASURED, color="k", lw=0.8,
+               label=f"MTS of the measured K_II/K_I ({BEAM_KINK_MEASURED})")
     ax.set_xlabel("lattice angle phi (deg)")
     ax.set_ylabel("beam kink over 0.15 L (deg)")
     ax.set_title("beam, exact quasi-static")
