@@ -136,7 +136,6 @@ void BrittleStaticLattice::solve()
 void BrittleStaticLattice::track_tips(std::vector<Critical> &found, double &top)
 {
   advancing.clear();
-  tip_K.clear();
   const auto &tri = tracker->triangles();
   auto material = [&](int t) {
     int type = 0;
@@ -144,13 +143,37 @@ void BrittleStaticLattice::track_tips(std::vector<Critical> &found, double &top)
     return TipMaterial{bond->youngs_modulus(type), bond->poisson_ratio(type), 2.0 * disk[tri[t].v[0]].radius};
   };
   for (const TipAdvance &a : evaluate_tips(*tracker, xy0, displacement, fix->tip_domain(), material)) {
-    tip_K.push_back({a.triangle, a.K_I, a.K_II});
     const int exit = a.advance.exit;
     if (exit < 0 || a.kink.K_eq <= 0.0) continue;
     advancing[exit] = a.advance.line;
     const double kic = fix->material_toughness(link[exit].type);
     found.push_back({kic / a.kink.K_eq, a.kink.K_eq, exit, link[exit].a, link[exit].b});
     top = std::max(top, a.kink.K_eq);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pairs track: the tips of the present cracks, and the disks within r_in
+   of one: they lie in its singular field, which the tip's K governs, so
+   their pairs do not also nucleate a crack there
+------------------------------------------------------------------------- */
+
+void BrittleStaticLattice::find_tips()
+{
+  std::vector<char> broken(link.size());
+  for (size_t b = 0; b < link.size(); b++)
+    broken[b] = link[b].type <= 0 || (link[b].flags & BrittleState::BROKEN);
+  tracker->update(broken);
+  const int n = (int) disk.size();
+  const double r_in = fix->tip_domain().r_in;
+  const auto &tri = tracker->triangles();
+  near_tip.assign(n, 0);
+  for (int t = 0; t < (int) tri.size(); t++) {
+    if (tracker->broken_edges(t) != 1) continue;
+    const CrackTracker::Line l = tracker->line_at(t);
+    const double r = r_in * 2.0 * disk[tri[t].v[0]].radius;
+    for (int k = 0; k < n; k++)
+      if (std::hypot(disk[k].x - l.px, disk[k].y - l.py) < r) near_tip[k] = 1;
   }
 }
 
@@ -165,25 +188,7 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
   std::vector<int> which;
   const bool track = tracker != nullptr;
   const PairSet set = track ? PairSet::INTACT : fix->pair_set();
-  if (track) {
-    std::vector<char> broken(link.size());
-    for (size_t b = 0; b < link.size(); b++)
-      broken[b] = link[b].type <= 0 || (link[b].flags & BrittleState::BROKEN);
-    tracker->update(broken);
-    // disks within r_in of a tip lie in its singular field, which the tip's
-    // K governs: their pairs do not also nucleate a crack there
-    const double r_in = fix->tip_domain().r_in;
-    const auto &tri = tracker->triangles();
-    near_tip.assign(n, 0);
-    std::vector<int> close;
-    for (int t = 0; t < (int) tri.size(); t++) {
-      if (tracker->broken_edges(t) != 1) continue;
-      const CrackTracker::Line l = tracker->line_at(t);
-      const double r = r_in * 2.0 * disk[tri[t].v[0]].radius;
-      for (int k = 0; k < n; k++)
-        if (std::hypot(disk[k].x - l.px, disk[k].y - l.py) < r) near_tip[k] = 1;
-    }
-  }
+  if (track) find_tips();
   for (int k = 0; k < n; k++) {
     if (!in_group[k] || sys->dropped_disk(k)) continue;
     if (track && near_tip[k]) continue;
@@ -288,15 +293,4 @@ std::vector<BrittleStaticLattice::Critical> BrittleStaticLattice::next_ruptures(
     }
   now.swap(once);
   return now;
-}
-
-std::vector<double> BrittleStaticLattice::tip_intensities() const
-{
-  std::vector<double> out;
-  if (!tracker) return out;
-  for (const TipK &k : tip_K) {
-    const auto &t = tracker->triangles()[k.triangle];
-    out.insert(out.end(), {t.cx, t.cy, k.K_I, k.K_II});
-  }
-  return out;
 }

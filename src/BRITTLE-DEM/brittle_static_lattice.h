@@ -61,9 +61,6 @@ class BrittleStaticLattice {
   void solve();
   // per disk, the largest K_tt / (alpha K_IC) of its pairs at unit load, at the last solve
   const std::vector<double> &ratios() const { return ratio_unit; }
-  // pairs track: every tip's K_I, K_II at unit load, at the last solve, as
-  // (centroid x, y, K_I, K_II)
-  std::vector<double> tip_intensities() const;
   void break_bond(int b);    // with a contact if the fix keeps contacts
 
   const std::vector<double> &u() const { return displacement; }
@@ -91,14 +88,10 @@ class BrittleStaticLattice {
   // lines of the advances found by the last next_ruptures, by exit link
   std::unique_ptr<BrittleDEM::CrackTracker> tracker;
   std::map<int, BrittleDEM::CrackTracker::Line> advancing;
-  struct TipK {
-    int triangle;
-    double K_I, K_II;    // at unit load
-  };
-  std::vector<TipK> tip_K;    // of the last next_ruptures
 
   std::vector<double> xy0;    // the disks' positions (pairs track)
   std::vector<char> near_tip;    // disks within r_in of a tip (pairs track)
+  void find_tips();
   void track_tips(std::vector<Critical> &found, double &top);
 
   double line_dn(int b) const;
