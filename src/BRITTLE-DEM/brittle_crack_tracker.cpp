@@ -159,11 +159,11 @@ void CrackTracker::beyond(int t, int q, double &x, double &y) const
 CrackTracker::Line CrackTracker::line_at(int t, int max_walk) const
 {
   const int entry = entry_of(t);
-  if (max_walk <= 0) {
+  if (max_walk == 0) {
     const auto stored = lines.find(entry);
     if (stored != lines.end()) return stored->second;
-    max_walk = MAX_WALK;
   }
+  if (max_walk <= 0) max_walk = MAX_WALK;
 
   // fit a line to the centroids of the triangles the crack crossed
   std::vector<double> cx{tri[t].cx}, cy{tri[t].cy};
@@ -205,6 +205,26 @@ CrackTracker::Line CrackTracker::line_at(int t, int max_walk) const
   l.px = mx + s * l.tx;
   l.py = my + s * l.ty;
   return l;
+}
+
+void CrackTracker::mean_direction(int t, int walk, double fx, double fy, double &dx, double &dy) const
+{
+  dx = dy = 0.0;
+  int came = entry_of(t), cur = t;
+  for (int q = 0; q < walk && came >= 0; q++) {
+    const auto stored = lines.find(came);
+    dx += stored != lines.end() ? stored->second.tx : fx;
+    dy += stored != lines.end() ? stored->second.ty : fy;
+    cur = other_triangle(came, cur);
+    if (cur < 0 || nbroken[cur] != 2) break;
+    int next_edge = -1;
+    for (int e : tri[cur].e)
+      if (e != came && is_broken[e]) next_edge = e;
+    came = next_edge;
+  }
+  const double r = std::hypot(dx, dy);
+  if (r > 0.0) dx /= r, dy /= r;
+  else dx = fx, dy = fy;
 }
 
 double CrackTracker::crack_length_behind(int t, double enough) const

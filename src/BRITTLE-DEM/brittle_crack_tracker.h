@@ -51,10 +51,14 @@ class CrackTracker {
   // the triangle across t's only intact edge, if it has no broken edge; else -1
   int intact_neighbour(int t) const;
 
-  // the ideal line at tip t: fitted to the centroids of the last max_walk
-  // triangles the crack crossed (the tip's included); max_walk <= 0: the
-  // line stored for its entry edge, else fitted to up to 64
+  // the ideal line at tip t: max_walk 0, the line stored for its entry
+  // edge, else as for -1; max_walk > 0 (-1): fitted to the centroids of the
+  // last max_walk (64) triangles the crack crossed, the tip's included
   Line line_at(int t, int max_walk = 0) const;
+  // the crack's mean direction over the last 'walk' edges it crossed into
+  // tip t: each edge's stored direction, (fx, fy) where it has none (a
+  // pre-crack's edge)
+  void mean_direction(int t, int walk, double fx, double fy, double &dx, double &dy) const;
   // the length of the crack behind tip t along its triangles' centroids,
   // counted up to 'enough'
   double crack_length_behind(int t, double enough) const;

@@ -44,7 +44,17 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
     // at least the first ring of triangles around the tip (1.5 d)
     const double shrink = std::max(std::min(1.0, behind / (size.r_out * m.d)), 1.5 / size.r_out);
     const double r_in = shrink * size.r_in * m.d, r_out = shrink * size.r_out * m.d;
-    TipIntegral integral({l.px, l.py, l.tx, l.ty}, {r_in, r_out}, m.E, m.nu);
+    // the frame is the crack's own direction within the domain (the
+    // integral assumes a straight crack there): the mean of the ideal
+    // directions of the edges it crossed within r_out (a pre-crack's: the
+    // line fitted to it). Not the tip's ideal direction alone: after a kink
+    // the crack behind the tip still runs the old way, and the integral in
+    // the kinked frame would read the old crack as mode II.
+    const int walk = (int) std::ceil(r_out / (m.d / std::sqrt(3.0))) + 1;
+    const CrackTracker::Line pre = tracker.line_at(t, -1);
+    CrackTracker::Line f = l;
+    tracker.mean_direction(t, walk, pre.tx, pre.ty, f.tx, f.ty);
+    TipIntegral integral({l.px, l.py, f.tx, f.ty}, {r_in, r_out}, m.E, m.nu);
     // every triangle with a corner in the annulus: centroids within r_out + d
     tracker.triangles_near(l.px, l.py, r_out + m.d, near);
     for (int o : near) {
@@ -63,7 +73,7 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
     if (K.K_I > 0.0 || K.K_II != 0.0) {
       a.kink = mts_kink(K.K_I, K.K_II);
       const double c = std::cos(a.kink.theta), s = std::sin(a.kink.theta);
-      a.advance = tracker.advance(t, l, c * l.tx - s * l.ty, s * l.tx + c * l.ty);
+      a.advance = tracker.advance(t, l, c * f.tx - s * f.ty, s * f.tx + c * f.ty);
     }
     out.push_back(a);
   }

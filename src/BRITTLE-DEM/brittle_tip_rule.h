@@ -3,12 +3,13 @@
 
    At every crack tip of the tracker (a triangle with one broken edge):
    - K_I and K_II by the interaction integral over the annulus r_in..r_out
-     (in disk diameters) about the tip's ideal point, in the frame of its
-     ideal line (brittle_tip_integral.h);
+     (in disk diameters) about the tip's ideal point, in the frame of the
+     crack's own direction within the domain (brittle_tip_integral.h);
    - the kink theta_c and K_eq of the maximum tangential stress criterion
      (brittle_mts.h);
    - the edge the tip breaks when K_eq reaches K_IC: the exit that keeps
-     the lattice path nearest the ideal line turned by theta_c
+     the lattice path nearest the line from the ideal point along the
+     crack's direction turned by theta_c
      (brittle_crack_tracker.h).
    The tip reads K itself, so no lattice factor enters, and nothing in it
    depends on how the lattice lies but the path's staircase. No LAMMPS
