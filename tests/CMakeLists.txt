@@ -105,7 +105,7 @@ set_tests_properties(restart_first_format PROPERTIES
 set_tests_properties(launcher_clear PROPERTIES
   PASS_REGULAR_EXPRESSION "pass 2: bond style brittle ok" FAIL_REGULAR_EXPRESSION "ERROR")
 add_test(NAME launcher_restart2data
-  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_STATE' r2d_test.data && echo state-written")
+  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_BONDS' r2d_test.data && echo state-written")
 set_tests_properties(launcher_restart2data PROPERTIES DEPENDS launcher_clear
   PASS_REGULAR_EXPRESSION "state-written")
 
@@ -353,7 +353,23 @@ if(python_found)
   endforeach()
 endif()
 
-# data files: read_data cuts lines beyond 255 characters; a cut state row is refused
-add_test(NAME data_file_long_rows_refused COMMAND ${LMP} -log none -in ${DECKS}/in.data_rows -var size 8)
-set_tests_properties(data_file_long_rows_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "ERROR: (Incorrect format in BRITTLE_STATE section|Bond brittle: the two atoms of bond [0-9]+-[0-9]+ hold different states)")
+# data files at any size (issue 18): 102,000 disks with 6-digit IDs, broken,
+# face and dropped bonds round-trip exactly (written on 1 and 2 ranks, read
+# on 1 and 2); data files of the first format (BRITTLE_STATE rows) still read
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME data_file_state_round_trip
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_data_state.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(data_file_state_round_trip PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+# read_data without the fix keyword stops at the section's header line, which names the command
+add_test(NAME data_file_needs_fix_keyword
+  COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
+          -var file old-rows.data -var rewrite yes)
+set_tests_properties(data_file_needs_fix_keyword PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Unknown identifier in data file: 112 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# a data file of more slots than the bond style has
+add_test(NAME data_file_slots_refused
+  COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
+          -var file old-rows.data -var rewrite yes -var slots 4 -var how "fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS")
+set_tests_properties(data_file_slots_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section holds 6 state slots per atom, bond_style brittle here has 4: use 'bond_style brittle slots 6' before read_data")

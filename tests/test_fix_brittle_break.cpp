@@ -191,7 +191,7 @@ TEST(FixBrittleBreak, BrokenBondsSurviveDataFilesAndRestarts)
   s.cmd("write_data brk_test.data\nwrite_restart brk_test.restart\nclear");
   s.cmd("units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\nnewton on off\n"
         "comm_modify vel yes\nbond_style brittle\npair_style zero 1.5\n"
-        "read_data brk_test.data fix BRITTLE_STATE NULL BRITTLE_STATE\n" + fix +
+        "read_data brk_test.data fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n" + fix +
         " rule worst\nthermo_style custom step f_break[2]\nrun 0");
   EXPECT_EQ(fix_value(s, 2), broken) << "data file";
   s.cmd("clear\ndimension 2\nread_restart brk_test.restart\n" + fix + "\nrun 0");

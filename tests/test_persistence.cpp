@@ -74,16 +74,16 @@ Snapshot restarted_run(bool damped, bool face = false)
   return snapshot(s);
 }
 
-Snapshot data_file_run(bool damped)
+Snapshot data_file_run(bool damped, bool face = false)
 {
   const std::string file = "persistence_test.data";
   LammpsSession s;
-  start_scene(s, damped);
+  start_scene(s, damped, face);
   s.cmd("run " + std::to_string(N / 2) + "\nwrite_data " + file + "\nclear");
   s.cmd("units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\n"
         "newton on off\ncomm_modify vel yes\n"
         "bond_style brittle\npair_style zero 1.5\n"
-        "read_data " + file + " fix BRITTLE_STATE NULL BRITTLE_STATE\n"
+        "read_data " + file + " fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
         "special_bonds lj 0 1 1 coul 0 1 1");
   s.cmd(MOTION);
   s.cmd("run " + std::to_string(N / 2));
@@ -105,19 +105,21 @@ TEST(Persistence, DataFileRoundTripContinuesTheTrajectory)
   compare(split_run(), data_file_run(true), "damped, N/2 + N/2 vs N/2 + data file + N/2", 1e-10);
 }
 
-// (a data file of this scene is refused: its face flags make state rows
-// longer than read_data's 255 characters; see tests/decks/in.data_rows)
-TEST(Persistence, FaceContactsSurviveRestart)
+// (a data file of this scene was refused while the state was written as one
+// row per atom: its face flags made rows longer than read_data's 255
+// characters; the BRITTLE_BONDS section has no such limit)
+TEST(Persistence, FaceContactsSurviveRestartAndDataFile)
 {
   const Snapshot straight = straight_run(false, true);
   const Snapshot plain = straight_run(false, false);
   // the face contacts act (the trajectory is not that of the intact lattice)
   EXPECT_GT(difference(straight, plain).x, 1e-6);
   compare(straight, restarted_run(false, true), "face crack, N vs N/2 + restart + N/2", 1e-10);
+  compare(straight, data_file_run(false, true), "face crack, N vs N/2 + data file + N/2", 1e-10);
 }
 
 // the documented route to a data file of atoms and bonds only (issue 13,
-// item 13): read_data cannot skip a BRITTLE_STATE section, write_data nofix
+// item 13): read_data cannot skip a BRITTLE_BONDS section, write_data nofix
 // leaves it out; the bonds are then intact and take a new reference state
 TEST(Persistence, DataFileWithoutTheStateKeepsAtomsAndBonds)
 {

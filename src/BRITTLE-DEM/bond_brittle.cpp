@@ -12,6 +12,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_brittle_continue.h"
+#include "fix_brittle_state.h"
 #include "fix_brittle_rotation.h"
 #include "force.h"
 #include "memory.h"
@@ -791,9 +792,10 @@ void BondBrittle::restore_state()
   nslots = BrittleState::ensure(lmp, std::max(nslots, atom->bond_per_atom));
 }
 
-// Both atoms of a bond keep a copy of its state. A data file whose state
-// rows were longer than the 255 characters that read_data reads (6 slots
-// with 5-digit atom IDs) has lost their ends: the copies then differ.
+// Both atoms of a bond keep a copy of its state. A data file of the first
+// format whose state rows were longer than the 255 characters that
+// read_data reads (6 slots with 5-digit atom IDs) has lost their ends: the
+// copies then differ.
 // Checked for the bonds whose two atoms are on the same rank.
 void BondBrittle::check_state_rows()
 {
@@ -818,11 +820,12 @@ void BondBrittle::check_state_rows()
   if (any[0])
     error->all(FLERR,
                "Bond brittle: the two atoms of bond {}-{} hold different states. The known "
-               "cause is a data file whose {} row was longer than the 255 characters that "
-               "read_data reads, and was cut short: continue from a restart file instead "
-               "(write_restart keeps the whole state), or write the data file with "
-               "'write_data FILE nofix' to keep its atoms and bonds only",
-               any[0], any[1], BrittleState::FIX_ID);
+               "cause is a data file of the first format (section {}, one row per atom) "
+               "whose row was longer than the 255 characters that read_data reads, and was "
+               "cut short: continue from a restart file instead (write_restart keeps the "
+               "whole state); data files written now hold the state in section {}, at any "
+               "size",
+               any[0], any[1], BrittleState::FIX_ID, FixBrittleState::SECTION);
 }
 
 void *BondBrittle::extract(const char *str, int &dim)

@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix_brittle_state.h"
 #include "fmt/format.h"
 #include "lammps.h"
 #include "modify.h"
@@ -32,7 +33,7 @@ int BrittleState::ensure(LAMMPS *lmp, int nslots)
   const std::string cmd = fmt::format("{} all property/atom i2_{} {} ghost no", FIX_ID,
                                       ARRAY_NAME, columns(nslots));
   if (have == 0) {
-    lmp->modify->add_fix(cmd);
+    FixBrittleState::add(lmp, cmd);
     return nslots;
   }
 
@@ -47,7 +48,7 @@ int BrittleState::ensure(LAMMPS *lmp, int nslots)
     for (int c = 0; c < oldcols; c++) keep[(size_t) i * oldcols + c] = old.rows[i][c];
 
   lmp->modify->delete_fix(FIX_ID);
-  lmp->modify->add_fix(cmd);
+  FixBrittleState::add(lmp, cmd);
   BrittleState now;
   now.bind(lmp);
   for (int i = 0; i < nlocal; i++) {

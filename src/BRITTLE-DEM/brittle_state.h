@@ -4,14 +4,12 @@
    Each atom row holds its rotation angle theta and, per bond slot, the
    partner's tag, flags and the bond's reference length and angle offset.
    Slots are keyed by partner tag, so the state survives any reordering
-   of bond lists (read_data, newton off). The rows live in a stock
-   "fix property/atom" integer array, which brings exchange, sorting,
-   restart files and data files (it can be defined before read_data).
-   Doubles are stored bit-exactly as two ints: fix property/atom writes
-   ints exactly but doubles with 6 digits only. read_data reads lines of
-   at most 255 characters and cuts longer ones silently, which a row of
-   6 slots with 5-digit atom IDs exceeds: the bond style then finds the
-   two copies of a bond's state differing (check_copies).
+   of bond lists (read_data, newton off). The rows live in an integer
+   array of fix BRITTLE_STATE (FixBrittleState, a fix property/atom: it
+   brings exchange, sorting and restart files, and may exist before
+   read_data), with doubles stored bit-exactly as two ints. Data files
+   hold the state in that fix's section BRITTLE_BONDS, one line per atom
+   and per slot in full precision (fix_brittle_state.h).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_BRITTLE_STATE_H
@@ -58,7 +56,7 @@ class BrittleState {
   }
 
   // Make sure the storage fix exists with at least nslots slots.
-  // Creates "fix BRITTLE_STATE all property/atom i2_brittle_state N",
+  // Creates "fix BRITTLE_STATE all property/atom i2_brittle_state N" (as FixBrittleState),
   // or grows it, keeping its contents. Returns the slot count.
   static int ensure(class LAMMPS *lmp, int nslots);
   // Slot count of an existing storage fix, 0 if there is none.
@@ -105,6 +103,15 @@ class BrittleState {
     return s;
   }
   void clear_slot(int i, int s) { std::memset(slot(i, s), 0, 6 * sizeof(int)); }
+  // every value of slot s of atom i (a data file's line)
+  void set_slot(int i, int s, tagint partner, int flags, double l0, double a0)
+  {
+    int *r = slot(i, s);
+    r[0] = (int) partner;
+    r[1] = flags;
+    put_double(r + 2, l0);
+    put_double(r + 4, a0);
+  }
 
   tagint partner(int i, int s) const { return slot(i, s)[0]; }
   void set_partner(int i, int s, tagint p) { slot(i, s)[0] = (int) p; }

@@ -1,0 +1,264 @@
+/* ----------------------------------------------------------------------
+   BRITTLE-DEM: the lattice state's fix and data-file section (see
+   fix_brittle_state.h)
+------------------------------------------------------------------------- */
+
+#include "fix_brittle_state.h"
+
+#include "atom.h"
+#include "brittle_state.h"
+#include "error.h"
+#include "fmt/format.h"
+#include "modify.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+Fix *create_state_fix(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixBrittleState(lmp, narg, arg);
+}
+
+// the whitespace-separated numbers of one line, each read whole or refused
+class Numbers {
+ public:
+  explicit Numbers(const char *line) : p(line) {}
+  bool next(long long &v)
+  {
+    char *end;
+    errno = 0;
+    v = std::strtoll(p, &end, 10);
+    return advance(end);
+  }
+  bool next(double &v)
+  {
+    char *end;
+    errno = 0;
+    v = std::strtod(p, &end);
+    return advance(end);
+  }
+  bool at_end()
+  {
+    while (std::isspace((unsigned char) *p)) p++;
+    return *p == '\0';
+  }
+
+ private:
+  const char *p;
+  bool advance(char *end)
+  {
+    const bool ok = end != p && errno == 0 && (*end == '\0' || std::isspace((unsigned char) *end));
+    p = end;
+    return ok;
+  }
+};
+
+bool zero_bits(double v)
+{
+  uint64_t bits;
+  std::memcpy(&bits, &v, sizeof(bits));
+  return bits == 0;
+}
+
+}    // namespace
+
+void FixBrittleState::add(LAMMPS *lmp, const std::string &command)
+{
+  // fix property/atom's name, for the exception that lets it exist before
+  // the box, and for the restart files that name it
+  auto &styles = *lmp->modify->fix_map;
+  const auto stock = styles["property/atom"];
+  styles["property/atom"] = &create_state_fix;
+  lmp->modify->add_fix(command, 0);
+  styles["property/atom"] = stock;
+}
+
+std::string FixBrittleState::read_command()
+{
+  return fmt::format("read_data FILE fix {} {} {}", BrittleState::FIX_ID, SECTION, SECTION);
+}
+
+FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
+    FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0)
+{
+  wd_header = 1;
+}
+
+int FixBrittleState::slots() const
+{
+  return (values_peratom - 2) / 6;
+}
+
+bool FixBrittleState::ours(const char *keyword) const
+{
+  return std::strcmp(keyword, SECTION) == 0;
+}
+
+/* ----------------------------------------------------------------------
+   header line "N BRITTLE_BONDS lines, S slots per atom: read with ...";
+   no '#' (read_data drops comments) and none of read_data's own header
+   words, so a read_data that does not pass it here stops at it, showing it
+------------------------------------------------------------------------- */
+
+void FixBrittleState::write_data_header(FILE *fp, int)
+{
+  fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
+             atom->natoms * (1 + slots()), SECTION, slots(), read_command());
+}
+
+void FixBrittleState::read_data_header(char *line)
+{
+  int64_t lines = -1;
+  int nslots = 0;
+  const std::string format = std::string(" %" SCNd64 " ") + SECTION + " lines, %d slots";
+  if (std::sscanf(line, format.c_str(), &lines, &nslots) != 2 || lines < 0 || nslots < 1)
+    error->all(FLERR, "Bond brittle: cannot read the data file's header line '{}': expected "
+                      "'N {} lines, S slots per atom'",
+               utils::trim(line), SECTION);
+  if (nslots > slots())
+    error->all(FLERR, "Bond brittle: the data file's {} section holds {} state slots per atom, "
+                      "bond_style brittle here has {}: use 'bond_style brittle slots {}' before "
+                      "read_data",
+               SECTION, nslots, slots(), nslots);
+  announced_lines = lines;
+  announced_slots = nslots;
+}
+
+bigint FixBrittleState::read_data_skip_lines(char *keyword)
+{
+  if (!ours(keyword)) return FixPropertyAtom::read_data_skip_lines(keyword);
+  if (announced_lines < 0)
+    error->all(FLERR, "Bond brittle: the data file has a {} section, but read_data did not "
+                      "pass its header line to fix {}: use '{}'",
+               SECTION, BrittleState::FIX_ID, read_command());
+  return announced_lines;
+}
+
+void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  if (!ours(keyword)) {
+    FixPropertyAtom::read_data_section(keyword, n, buf, id_offset);
+    return;
+  }
+  const bool mapped = atom->map_style != Atom::MAP_NONE;
+  if (!mapped) {
+    atom->map_init();
+    atom->map_set();
+  }
+  BrittleState state;
+  state.bind(lmp);
+  for (int k = 0; k < n; k++) {
+    char *next = std::strchr(buf, '\n');
+    if (next) *next = '\0';
+    read_line(buf, id_offset, state);
+    buf = next ? next + 1 : buf + std::strlen(buf);
+  }
+  if (!mapped) {
+    atom->map_delete();
+    atom->map_style = Atom::MAP_NONE;
+  }
+}
+
+// every rank reads every line (all hold the whole chunk), so a bad line
+// stops all ranks alike; the owner of the atom keeps its values
+void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &state)
+{
+  Numbers in(line);
+  long long id = 0, s = -1, partner = 0, flags = 0;
+  double theta = 0.0, l0 = 0.0, a0 = 0.0;
+  bool ok = in.next(id) && in.next(s) && s >= 0;
+  if (ok && s == 0) ok = in.next(theta);
+  else if (ok) {
+    // an empty slot is "atom-ID slot 0"
+    ok = in.next(partner);
+    if (ok && !in.at_end()) ok = in.next(flags) && in.next(l0) && in.next(a0);
+    else if (ok) ok = partner == 0;
+  }
+  if (!ok || !in.at_end() || flags < INT32_MIN || flags > INT32_MAX || partner > INT32_MAX ||
+      partner < BrittleState::GONE_PARTNER)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
+                      "'atom-ID 0 theta', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'",
+               utils::trim(line), SECTION);
+  const long long tag = id + id_offset;
+  if (tag <= 0 || tag > atom->map_tag_max)
+    error->all(FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
+                      "the data file", tag, SECTION);
+  if (s > announced_slots)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section names slot {}, "
+                      "beyond the {} slots of its header line",
+               utils::trim(line), SECTION, s, announced_slots);
+  const int i = atom->map((tagint) tag);
+  if (i < 0 || i >= atom->nlocal) return;
+  if (s == 0) {
+    state.set_theta(i, theta);
+    return;
+  }
+  if (partner > 0) partner += id_offset;    // GONE_PARTNER (< 0) names no atom
+  state.set_slot(i, (int) s - 1, (tagint) partner, (int) flags, l0, a0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
+{
+  nx = atom->nlocal * (1 + slots());
+  ny = COLUMNS;
+}
+
+void FixBrittleState::write_data_section_pack(int, double **buf)
+{
+  BrittleState state;
+  state.bind(lmp);
+  int r = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double id = ubuf(atom->tag[i]).d;
+    double *row = buf[r++];
+    row[0] = id;
+    row[1] = ubuf(0).d;
+    row[2] = state.theta(i);
+    row[3] = row[4] = row[5] = 0.0;
+    for (int s = 0; s < state.nslots; s++) {
+      row = buf[r++];
+      row[0] = id;
+      row[1] = ubuf(s + 1).d;
+      row[2] = ubuf(state.partner(i, s)).d;
+      row[3] = ubuf(state.flags(i, s)).d;
+      row[4] = state.l0(i, s);
+      row[5] = state.a0(i, s);
+    }
+  }
+}
+
+void FixBrittleState::write_data_section_keyword(int, FILE *fp)
+{
+  fmt::print(fp, "\n{} # atom-ID 0 theta | atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
+             SECTION, slots());
+}
+
+void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  for (int k = 0; k < n; k++) {
+    const double *row = buf[k];
+    const tagint id = (tagint) ubuf(row[0]).i;
+    const int s = (int) ubuf(row[1]).i;
+    if (s == 0) {
+      fmt::print(fp, "{} 0 {:.17g}\n", id, row[2]);
+      continue;
+    }
+    const tagint partner = (tagint) ubuf(row[2]).i;
+    const int flags = (int) ubuf(row[3]).i;
+    if (partner == 0 && flags == 0 && zero_bits(row[4]) && zero_bits(row[5]))
+      fmt::print(fp, "{} {} 0\n", id, s);
+    else
+      fmt::print(fp, "{} {} {} {} {:.17g} {:.17g}\n", id, s, partner, flags, row[4], row[5]);
+  }
+}

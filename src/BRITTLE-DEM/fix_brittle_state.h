@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BRITTLE-DEM: the fix that holds the lattice state (brittle_state.h) and
+   writes it to data files at any size.
+
+   It is LAMMPS's fix property/atom (style name "property/atom", so that it
+   may exist before read_data makes the box, and restart files of earlier
+   versions match it), with a data-file section of its own: BRITTLE_BONDS,
+   one short line per atom and per bond slot, doubles in full precision
+   (%.17g, exact through strtod), so no line comes near the 255 characters
+   read_data reads. Its line count is announced by a header line, which
+   read_data passes to this fix when it is named in the fix keyword:
+
+     read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS
+
+   A read_data without it stops at that header line, whose text names the
+   command. The rows of the first format (section BRITTLE_STATE, one row
+   of integers per atom, written by fix property/atom) are still read.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_BRITTLE_STATE_H
+#define LMP_FIX_BRITTLE_STATE_H
+
+#include "fix_property_atom.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class FixBrittleState : public FixPropertyAtom {
+ public:
+  static constexpr const char *SECTION = "BRITTLE_BONDS";
+  // a line of the section: "atom-ID 0 theta", or "atom-ID s partner-ID
+  // flags l0 a0" for slot s = 1..N, "atom-ID s 0" when the slot is empty
+  static constexpr int COLUMNS = 6;    // packed per line: ID, s, then 4 values
+
+  // "fix ID group property/atom ..." made as this class
+  static void add(class LAMMPS *, const std::string &command);
+  // the user command that reads the section back
+  static std::string read_command();
+
+  FixBrittleState(class LAMMPS *, int, char **);
+
+  void read_data_header(char *) override;
+  bigint read_data_skip_lines(char *) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  void write_data_header(FILE *, int) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+
+ private:
+  bigint announced_lines;    // of the last header line read; -1: none
+  int announced_slots;
+  int slots() const;
+  bool ours(const char *keyword) const;
+  void read_line(char *line, tagint id_offset, class BrittleState &state);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
