@@ -219,6 +219,10 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   set_tests_properties(restart_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # the same split by write_data / read_data (the data file carries the forces too)
+  add_test(NAME data_file_continues_the_run
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data)
+  set_tests_properties(data_file_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # LAMMPS built from source with the package in-tree and as a plugin
 # (issue 20): configure with -D BRITTLE_DEM_SOURCE_LAMMPS=DIR after
@@ -366,7 +370,7 @@ add_test(NAME data_file_needs_fix_keyword
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
           -var file old-rows.data -var rewrite yes)
 set_tests_properties(data_file_needs_fix_keyword PROPERTIES PASS_REGULAR_EXPRESSION
-  "ERROR: Unknown identifier in data file: 112 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+  "ERROR: Unknown identifier in data file: 113 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
 # a data file of more slots than the bond style has
 add_test(NAME data_file_slots_refused
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data

@@ -10,7 +10,15 @@ another order, so each disk's bond forces are summed in another order
 (the first step after the split is exact in positions, its velocities
 differ by 1 ulp); the velocities' difference is printed.
 
-    test_continuation.py LAUNCHER MPIEXEC SOURCE_DIR
+    test_continuation.py LAUNCHER MPIEXEC SOURCE_DIR [data]
+
+With "data" the run is split by write_data / read_data instead (the data
+file carries the lattice state, velocities, spins and the last step's
+forces; the deck sets the step again with reset_timestep). read_data
+holds the atoms and their bond lists in the file's order, so the bond
+forces are summed in yet another order: the rupture sequence (step, atoms)
+must be the unsplit run's, and its values are compared digit for digit
+only for a file written and read on 1 rank.
 """
 import os
 import subprocess
@@ -20,6 +28,7 @@ import tempfile
 import numpy as np
 
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
+via_data = len(sys.argv) > 4 and sys.argv[4] == "data"
 deck = os.path.join(src, "tests", "decks", "in.checkpoint")
 failures = []
 
@@ -46,6 +55,11 @@ def records(path, after=-1):
         return [l for l in f if l.strip() and not l.startswith("#") and int(l.split()[0]) > after]
 
 
+def sequence(lines):
+    """step, bond and disks of each rupture record"""
+    return [(l.split()[:3], l.split()[-2:]) for l in lines]
+
+
 def state(path):
     return np.loadtxt(path, skiprows=9)
 
@@ -65,11 +79,15 @@ with tempfile.TemporaryDirectory() as d:
             ref = state(os.path.join(d, f"u{tag}_final"))
             for split in (with_rupture, without):
                 # written on `ranks`, read on the same and (from 2) on 1
-                run(d, ranks, ("damp", damp), ("out", f"w{tag}s{split}"), ("every", split))
+                if via_data:
+                    run(d, ranks, ("damp", damp), ("out", f"w{tag}s{split}"), ("data", split))
+                    resume = (("phase", "resume_data"), ("from", f"w{tag}s{split}.data"), ("data", split))
+                else:
+                    run(d, ranks, ("damp", damp), ("out", f"w{tag}s{split}"), ("every", split))
+                    resume = (("phase", "resume"), ("from", f"w{tag}s{split}.{split}"))
                 for readers in sorted({ranks, 1}):
                     out = f"c{tag}s{split}r{readers}"
-                    run(d, readers, ("damp", damp), ("phase", "resume"), ("from", f"w{tag}s{split}.{split}"),
-                        ("out", out), ("final", f"{out}_final"))
+                    run(d, readers, ("damp", damp), *resume, ("out", out), ("final", f"{out}_final"))
                     got = state(os.path.join(d, f"{out}_final"))
                     dx = np.abs(got[:, 1:3] - ref[:, 1:3]).max()
                     dv = np.abs(got[:, 3:] - ref[:, 3:]).max()
@@ -77,8 +95,14 @@ with tempfile.TemporaryDirectory() as d:
                     check(dx < 1e-12,
                           f"damp {damp}, written on {ranks} read on {readers}, split at {split} ({kind}): "
                           f"final positions off by {dx:.1e}, velocities by {dv:.1e}")
-                    same = records(os.path.join(d, f"{out}.ruptures")) == \
-                        records(os.path.join(d, f"u{tag}.ruptures"), split)
-                    check(same, f"   ... the rupture records after step {split} are the unsplit run's")
+                    got_records = records(os.path.join(d, f"{out}.ruptures"))
+                    want_records = records(os.path.join(d, f"u{tag}.ruptures"), split)
+                    same = got_records == want_records
+                    if via_data and (ranks, readers) != (1, 1):
+                        print(f"         (rupture records digit for digit: {same})")
+                        check(sequence(got_records) == sequence(want_records) and len(want_records) > 0,
+                              f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's (steps, atoms)")
+                    else:
+                        check(same, f"   ... the rupture records after step {split} are the unsplit run's")
 print(f"{'FAILED: ' + str(len(failures)) if failures else 'all passed'}")
 sys.exit(1 if failures else 0)

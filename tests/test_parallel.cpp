@@ -122,24 +122,102 @@ TEST(Parallel, RestartFromTwoRanksContinuesOnOne)
     start_scene(s);
     s.cmd("run " + std::to_string(N / 2) + "\nwrite_restart " + file);
   }
+  // the file carries the last step's forces (fix brittle/continue): the
+  // damped run continues as the unsplit one, not as a run split in two
   const double diff = on_rank0([&] {
-    Snapshot split;
+    Snapshot straight;
     {
       LammpsSession s(MPI_COMM_SELF);
       start_scene(s);
-      s.cmd("run " + std::to_string(N / 2) + "\nrun " + std::to_string(N / 2));
-      split = snapshot(s);
+      s.cmd("run " + std::to_string(N));
+      straight = snapshot(s);
     }
     LammpsSession s(MPI_COMM_SELF);
     s.cmd("dimension 2\nread_restart " + file +
           "\nfix nve all nve/sphere disc\nfix 2d all enforce2d\nrun " + std::to_string(N / 2));
     std::remove(file.c_str());
-    return difference(split, snapshot(s)).max();
+    return difference(straight, snapshot(s)).max();
   });
   if (rank() == 0)
     std::printf("restart written by %d ranks, continued on 1: max difference %.3e\n", nranks(),
                 diff);
   EXPECT_LT(diff, 1e-10);
+}
+
+// A patch drifting across the subdomain boundary, not re-neighbored during
+// the run, so that write_restart and write_data move atoms to the other
+// rank before they write: the last step's forces must move with them
+// (atom->f does not), or the continued damped run starts from other
+// atoms' forces.
+namespace {
+const char *DRIFT_MOTION = "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.0005\n"
+                           "neigh_modify every 100000 delay 0 check no";
+void start_drift(LammpsSession &s)
+{
+  LatticeSpec spec = free_patch(12, 4);
+  spec.bond_extra = "damp 0.05";
+  s.cmd("processors * 1 1\n" + lattice_deck(spec) + "run 0");
+  s.cmd("displace_atoms all random 0.02 0.02 0 31 units box\n"
+        "velocity all create 0.5 4 mom no rot no\n"
+        "velocity all set 0.8 NULL NULL sum yes\n");
+  s.cmd(DRIFT_MOTION);
+}
+}    // namespace
+
+TEST(Parallel, ForcesFollowTheAtomsToTheFile)
+{
+  ASSERT_GE(nranks(), 2) << "run this test with mpirun -np 2";
+  Snapshot straight;
+  {
+    LammpsSession s(MPI_COMM_WORLD);
+    start_drift(s);
+    s.cmd("run " + std::to_string(N));
+    straight = snapshot(s);
+  }
+  const std::string restart = "parallel_drift.restart", data = "parallel_drift.data";
+  Snapshot restarted, from_data;
+  double crossed = 0.0;
+  {
+    LammpsSession s(MPI_COMM_WORLD);
+    start_drift(s);
+    s.cmd("run " + std::to_string(N / 2));
+    // owned atoms outside their rank's subdomain: write_restart moves them
+    const LAMMPS_NS::Domain *domain = s.lmp->domain;
+    double outside = 0.0;
+    for (int i = 0; i < s.lmp->atom->nlocal; i++) {
+      const double x = s.lmp->atom->x[i][0];
+      outside += x < domain->sublo[0] || x >= domain->subhi[0];
+    }
+    MPI_Allreduce(&outside, &crossed, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    s.cmd("write_restart " + restart + "\nwrite_data " + data);
+  }
+  {
+    LammpsSession s(MPI_COMM_WORLD);
+    s.cmd("dimension 2\nprocessors * 1 1\nread_restart " + restart);
+    s.cmd(DRIFT_MOTION);
+    s.cmd("run " + std::to_string(N / 2));
+    restarted = snapshot(s);
+  }
+  {
+    LammpsSession s(MPI_COMM_WORLD);
+    s.cmd("units lj\ndimension 2\nboundary s s p\natom_style hybrid sphere bond\nnewton on off\n"
+          "comm_modify vel yes\nprocessors * 1 1\nbond_style brittle\npair_style zero 1.5\n"
+          "read_data " + data + " fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
+          "special_bonds lj 0 1 1 coul 0 1 1");
+    s.cmd(DRIFT_MOTION);
+    s.cmd("run " + std::to_string(N / 2));
+    from_data = snapshot(s);
+  }
+  if (rank() == 0) {
+    std::remove(restart.c_str());
+    std::remove(data.c_str());
+    std::printf("drifting patch, %g atoms in another rank's subdomain at the split; "
+                "continued from restart: %.3e, from data file: %.3e\n",
+                crossed, difference(straight, restarted).max(), difference(straight, from_data).max());
+  }
+  EXPECT_GT(crossed, 0.0) << "the scene must move atoms to the other rank";
+  EXPECT_LT(difference(straight, restarted).max(), 1e-10);
+  EXPECT_LT(difference(straight, from_data).max(), 1e-10);
 }
 
 TEST(Parallel, CracksGrowTheSameOnTwoRanksAsOnOne)

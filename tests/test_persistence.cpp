@@ -51,7 +51,10 @@ Snapshot straight_run(bool damped, bool face = false)
 // With damping, forces depend on velocities: a new run's setup evaluates
 // them with full-step velocities where the running integrator uses
 // half-step ones (as for LAMMPS's granular pair styles), so a damped run
-// is compared with the same run split in two.
+// split in two differs from the unsplit one. Restart and data files carry
+// the last step's forces (fix brittle/continue), so a run continued from
+// either follows the unsplit run; the split run shows that the comparison
+// can tell.
 Snapshot split_run()
 {
   LammpsSession s;
@@ -95,14 +98,16 @@ Snapshot data_file_run(bool damped, bool face = false)
 TEST(Persistence, RestartRoundTripContinuesTheTrajectory)
 {
   compare(straight_run(false), restarted_run(false), "undamped, N vs N/2 + restart + N/2", 1e-10);
-  compare(split_run(), restarted_run(true), "damped, N/2 + N/2 vs N/2 + restart + N/2", 1e-10);
+  const Snapshot damped = straight_run(true);
+  EXPECT_GT(difference(damped, split_run()).x, 1e-10) << "a damped run split in two differs";
+  compare(damped, restarted_run(true), "damped, N vs N/2 + restart + N/2", 1e-10);
 }
 
 TEST(Persistence, DataFileRoundTripContinuesTheTrajectory)
 {
   compare(straight_run(false), data_file_run(false), "undamped, N vs N/2 + data file + N/2",
           1e-10);
-  compare(split_run(), data_file_run(true), "damped, N/2 + N/2 vs N/2 + data file + N/2", 1e-10);
+  compare(straight_run(true), data_file_run(true), "damped, N vs N/2 + data file + N/2", 1e-10);
 }
 
 // (a data file of this scene was refused while the state was written as one

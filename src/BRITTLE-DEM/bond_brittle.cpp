@@ -512,6 +512,10 @@ void BondBrittle::init_style()
   // after the user's fixes (and the rotation fix), so its setup runs last
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
     modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+  // the forces a data file carried go to it, at the first init after read_data
+  auto *store = dynamic_cast<FixBrittleState *>(modify->fix[modify->find_fix(BrittleState::FIX_ID)]);
+  auto *cont = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
+  if (store && cont) store->hand_over_forces(cont);
   state.bind(lmp);
   collect_stale_slots();
   dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->record_ids();

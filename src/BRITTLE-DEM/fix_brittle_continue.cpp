@@ -6,11 +6,13 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -18,7 +20,7 @@ using namespace FixConst;
 
 FixBrittleContinue::FixBrittleContinue(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), saved(nullptr), pending(false), applied(false), rearmed(false),
-    saved_step(-1), run_end_step(-1), run_end_digest(0)
+    from_data(false), saved_step(-1), data_digest(0), run_end_step(-1), run_end_digest(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
   restart_global = 1;
@@ -47,9 +49,10 @@ bool FixBrittleContinue::continues_restart(LAMMPS *lmp)
   const int ifix = lmp->modify->find_fix(FIX_ID);
   if (ifix < 0) return false;
   auto *fix = dynamic_cast<FixBrittleContinue *>(lmp->modify->fix[ifix]);
-  if (!fix || !fix->pending || fix->saved_step != lmp->update->ntimestep ||
-      lmp->update->whichflag != 1)
-    return false;
+  if (!fix || !fix->pending || lmp->update->whichflag != 1) return false;
+  // a data file keeps no step (reset_timestep may set any): the state decides
+  if (fix->from_data) return fix->digest() == fix->data_digest;
+  if (fix->saved_step != lmp->update->ntimestep) return false;
   // after a run of no steps (run 0) the forces stay the restart file's, if
   // no command has moved anything since
   return !fix->rearmed || fix->digest() == fix->run_end_digest;
@@ -61,7 +64,10 @@ void FixBrittleContinue::setup(int)
 {
   applied = continues_restart(lmp);
   pending = rearmed = false;
-  if (!applied) return;
+  if (!applied) {
+    from_data = false;
+    return;
+  }
   double **f = atom->f, **torque = atom->torque;
   for (int i = 0; i < atom->nlocal; i++) {
     for (int c = 0; c < 3; c++) f[i][c] = saved[i][c];
@@ -69,8 +75,8 @@ void FixBrittleContinue::setup(int)
       for (int c = 0; c < 3; c++) torque[i][c] = saved[i][3 + c];
   }
   if (comm->me == 0)
-    utils::logmesg(lmp, "Bond brittle: the run continues the restart file's step {} with its "
-                        "forces\n", saved_step);
+    utils::logmesg(lmp, "Bond brittle: the run continues the {} file's step {} with its forces\n",
+                   from_data ? "data" : "restart", saved_step);
 }
 
 // the forces in atom->f after a run belong to its last step; write_restart
@@ -81,16 +87,43 @@ void FixBrittleContinue::post_run()
 {
   run_end_step = update->ntimestep;
   run_end_digest = digest();
-  if (applied && update->ntimestep == saved_step) pending = rearmed = true;
+  // the forces of the last step, per atom: atom->f does not move with the
+  // atoms when write_restart or write_data exchange them
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int c = 0; c < 3; c++) saved[i][c] = f[i][c];
+    for (int c = 0; c < 3; c++) saved[i][3 + c] = torque ? torque[i][c] : 0.0;
+  }
+  if (applied && (from_data || update->ntimestep == saved_step)) pending = rearmed = true;
   applied = false;
 }
 
+bool FixBrittleContinue::forces_current() const
+{
+  return run_end_step == update->ntimestep && digest() == run_end_digest;
+}
+
+void FixBrittleContinue::set_forces(int i, const double *six)
+{
+  for (int c = 0; c < NVALUES; c++) saved[i][c] = six[c];
+}
+
+void FixBrittleContinue::arm_from_data(uint64_t state_digest)
+{
+  pending = from_data = true;
+  rearmed = false;
+  data_digest = state_digest;
+  saved_step = update->ntimestep;
+}
+
 // a digest of what the forces depend on, independent of the atoms' order
-// and of their distribution over ranks
+// and of their distribution over ranks; positions as domain->pbc() leaves
+// them (orthogonal boxes), since write_restart and write_data wrap them
 uint64_t FixBrittleContinue::digest() const
 {
   uint64_t mine = 0, all = 0;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int i = 0; i < atom->nlocal; i++) {
     uint64_t h = 1469598103934665603ULL ^ (uint64_t) atom->tag[i];
     auto mix = [&h](const double *p, int n) {
@@ -100,7 +133,13 @@ uint64_t FixBrittleContinue::digest() const
         h = (h ^ bits) * 1099511628211ULL;
       }
     };
-    mix(x[i], 3);
+    double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    for (int d = 0; d < 3 && !domain->triclinic; d++) {
+      if (!periodic[d]) continue;
+      if (xi[d] < domain->boxlo[d]) xi[d] += domain->prd[d];
+      if (xi[d] >= domain->boxhi[d]) xi[d] = std::max(xi[d] - domain->prd[d], domain->boxlo[d]);
+    }
+    mix(xi, 3);
     mix(v[i], 3);
     if (omega) mix(omega[i], 3);
     mine += h;
@@ -115,8 +154,7 @@ void FixBrittleContinue::write_restart(FILE *fp)
 {
   // during a run (restart N) the forces are the step's; the digest, a
   // collective, only for write_restart between runs (the same on all ranks)
-  const bool valid = update->whichflag != 0 ||
-      (run_end_step == update->ntimestep && digest() == run_end_digest);
+  const bool valid = update->whichflag != 0 || forces_current();
   if (comm->me != 0) return;
   const double list[2] = {valid ? 1.0 : 0.0, (double) update->ntimestep};
   const int size = sizeof(list);
@@ -135,8 +173,12 @@ void FixBrittleContinue::restart(char *buf)
 int FixBrittleContinue::pack_restart(int i, double *buf)
 {
   buf[0] = NVALUES + 1;
-  for (int c = 0; c < 3; c++) buf[1 + c] = atom->f[i][c];
-  for (int c = 0; c < 3; c++) buf[4 + c] = atom->torque ? atom->torque[i][c] : 0.0;
+  if (update->whichflag != 0) {    // during a run (restart N): this step's
+    for (int c = 0; c < 3; c++) buf[1 + c] = atom->f[i][c];
+    for (int c = 0; c < 3; c++) buf[4 + c] = atom->torque ? atom->torque[i][c] : 0.0;
+  } else {    // between runs: those of the last run's end, which moved with the atom
+    for (int c = 0; c < NVALUES; c++) buf[1 + c] = saved[i][c];
+  }
   return NVALUES + 1;
 }
 

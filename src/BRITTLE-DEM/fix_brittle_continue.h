@@ -9,6 +9,11 @@
    setup of the first run after read_restart at the same step, puts them
    back: the run then continues bit for bit. Created by bond brittle after
    the user's fixes, so its setup runs last.
+   Data files carry the same forces (fix BRITTLE_STATE's section, with the
+   digest of the state they belong to): after read_data they are put back
+   at the setup of the first run that finds that digest. Between runs the
+   forces are kept per atom at the end of each run, so they follow the
+   atoms through the exchange that write_restart and write_data make.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -56,16 +61,32 @@ class FixBrittleContinue : public Fix {
   // reading them from the setup's forces
   static bool continues_restart(class LAMMPS *);
 
+  // (on every rank) whether the forces kept at the end of the last run
+  // belong to the present state: no command has moved anything since
+  bool forces_current() const;
+  // owned atom i's forces and torque: at the end of the last run, or read
+  // from a restart or data file
+  const double *forces_of(int i) const { return saved[i]; }
+  // (on every rank) a digest of positions, velocities and spins,
+  // independent of the atoms' order and ranks, and of the wrap into a
+  // periodic box that write_restart and write_data make before they write
+  uint64_t digest() const;
+  // a data file's forces: set each owned atom's, then arm them for the
+  // setup of the first run that finds the digest they were written with
+  void set_forces(int i, const double *six);
+  void arm_from_data(uint64_t state_digest);
+
  private:
   double **saved;      // per atom: the forces and torque of the checkpointed step
-  bool pending;        // restored from a restart file, not yet put back
+  bool pending;        // restored from a restart or data file, not yet put back
   bool applied;        // this run's setup put them back
   bool rearmed;        // kept over a run of no steps
+  bool from_data;      // read from a data file: its digest decides, not the step
   bigint saved_step;   // the step the forces belong to
+  uint64_t data_digest;    // of the state the data file's forces belong to
   // after a run: its last step and a digest of the state the forces belong to
   bigint run_end_step;
   uint64_t run_end_digest;
-  uint64_t digest() const;
 };
 
 }    // namespace LAMMPS_NS

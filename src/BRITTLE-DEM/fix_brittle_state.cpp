@@ -7,9 +7,12 @@
 
 #include "atom.h"
 #include "brittle_state.h"
+#include "comm.h"
 #include "error.h"
+#include "fix_brittle_continue.h"
 #include "fmt/format.h"
 #include "modify.h"
+#include "update.h"
 
 #include <cctype>
 #include <cerrno>
@@ -88,7 +91,8 @@ std::string FixBrittleState::read_command()
 }
 
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
-    FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0)
+    FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0), writes_forces(false),
+    written_digest(0), file_has_forces(false), file_digest(0)
 {
   wd_header = 1;
 }
@@ -112,7 +116,7 @@ bool FixBrittleState::ours(const char *keyword) const
 void FixBrittleState::write_data_header(FILE *fp, int)
 {
   fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
-             atom->natoms * (1 + slots()), SECTION, slots(), read_command());
+             1 + atom->natoms * (1 + slots()), SECTION, slots(), read_command());
 }
 
 void FixBrittleState::read_data_header(char *line)
@@ -159,7 +163,8 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
   for (int k = 0; k < n; k++) {
     char *next = std::strchr(buf, '\n');
     if (next) *next = '\0';
-    read_line(buf, id_offset, state);
+    if (std::strncmp(buf, "forces", 6) == 0) read_forces_line(buf);
+    else read_line(buf, id_offset, state);
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
   if (!mapped) {
@@ -175,9 +180,12 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   Numbers in(line);
   long long id = 0, s = -1, partner = 0, flags = 0;
   double theta = 0.0, l0 = 0.0, a0 = 0.0;
+  std::array<double, 6> f = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   bool ok = in.next(id) && in.next(s) && s >= 0;
-  if (ok && s == 0) ok = in.next(theta);
-  else if (ok) {
+  if (ok && s == 0) {
+    ok = in.next(theta);
+    for (int c = 0; c < 6 && ok && file_has_forces; c++) ok = in.next(f[c]);
+  } else if (ok) {
     // an empty slot is "atom-ID slot 0"
     ok = in.next(partner);
     if (ok && !in.at_end()) ok = in.next(flags) && in.next(l0) && in.next(a0);
@@ -186,8 +194,8 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   if (!ok || !in.at_end() || flags < INT32_MIN || flags > INT32_MAX || partner > INT32_MAX ||
       partner < BrittleState::GONE_PARTNER)
     error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
-                      "'atom-ID 0 theta', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'",
-               utils::trim(line), SECTION);
+                      "'atom-ID 0 theta{}', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'",
+               utils::trim(line), SECTION, file_has_forces ? " fx fy fz tx ty tz" : "");
   const long long tag = id + id_offset;
   if (tag <= 0 || tag > atom->map_tag_max)
     error->all(FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
@@ -200,10 +208,50 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   if (i < 0 || i >= atom->nlocal) return;
   if (s == 0) {
     state.set_theta(i, theta);
+    if (file_has_forces) read_forces[(tagint) tag] = f;
     return;
   }
   if (partner > 0) partner += id_offset;    // GONE_PARTNER (< 0) names no atom
   state.set_slot(i, (int) s - 1, (tagint) partner, (int) flags, l0, a0);
+}
+
+// "forces yes DIGEST": the theta lines carry the forces of the state whose
+// digest (fix brittle/continue) is DIGEST; "forces no": they carry none
+void FixBrittleState::read_forces_line(char *line)
+{
+  char word[8] = "";
+  unsigned long long d = 0;
+  const int got = std::sscanf(line, "forces %7s %llu", word, &d);
+  if (got >= 1 && std::strcmp(word, "no") == 0) {
+    file_has_forces = false;
+  } else if (got == 2 && std::strcmp(word, "yes") == 0) {
+    file_has_forces = true;
+    file_digest = d;
+  } else {
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is neither "
+                      "'forces yes DIGEST' nor 'forces no'",
+               utils::trim(line), SECTION);
+  }
+  read_forces.clear();
+}
+
+void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
+{
+  if (!file_has_forces) return;    // alike on every rank
+  file_has_forces = false;
+  bigint missing = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto it = read_forces.find(atom->tag[i]);
+    if (it == read_forces.end()) missing++;
+    else to->set_forces(i, it->second.data());
+  }
+  read_forces.clear();
+  MPI_Allreduce(&missing, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all == 0) to->arm_from_data(file_digest);
+  else if (comm->me == 0)
+    utils::logmesg(lmp, "Bond brittle: the data file's forces are not put back: {} atoms "
+                        "moved to other ranks since read_data (the run starts from forces "
+                        "computed at setup)\n", all);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -212,12 +260,20 @@ void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
 {
   nx = atom->nlocal * (1 + slots());
   ny = COLUMNS;
+  // (every rank calls this) the forces of the last step, if they are the state's
+  const int ifix = modify->find_fix(FixBrittleContinue::FIX_ID);
+  auto *from = ifix >= 0 ? dynamic_cast<FixBrittleContinue *>(modify->fix[ifix]) : nullptr;
+  writes_forces = from && from->forces_current();
+  written_digest = writes_forces ? from->digest() : 0;
 }
 
 void FixBrittleState::write_data_section_pack(int, double **buf)
 {
   BrittleState state;
   state.bind(lmp);
+  FixBrittleContinue *forces = nullptr;
+  if (writes_forces)
+    forces = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
   int r = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     const double id = ubuf(atom->tag[i]).d;
@@ -225,7 +281,7 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
     row[0] = id;
     row[1] = ubuf(0).d;
     row[2] = state.theta(i);
-    row[3] = row[4] = row[5] = 0.0;
+    for (int c = 0; c < 6; c++) row[3 + c] = writes_forces ? forces->forces_of(i)[c] : 0.0;
     for (int s = 0; s < state.nslots; s++) {
       row = buf[r++];
       row[0] = id;
@@ -234,22 +290,34 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
       row[3] = ubuf(state.flags(i, s)).d;
       row[4] = state.l0(i, s);
       row[5] = state.a0(i, s);
+      row[6] = row[7] = row[8] = 0.0;
     }
   }
 }
 
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
-  fmt::print(fp, "\n{} # atom-ID 0 theta | atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
+  fmt::print(fp,
+             "\n{} # forces yes|no [digest] | atom-ID 0 theta [fx fy fz tx ty tz] | atom-ID slot "
+             "partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());
 }
 
-void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int)
+void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int index)
 {
+  if (index == 1) {    // rank 0's rows come first
+    if (writes_forces) fmt::print(fp, "forces yes {}\n", written_digest);
+    else fmt::print(fp, "forces no\n");
+  }
   for (int k = 0; k < n; k++) {
     const double *row = buf[k];
     const tagint id = (tagint) ubuf(row[0]).i;
     const int s = (int) ubuf(row[1]).i;
+    if (s == 0 && writes_forces) {
+      fmt::print(fp, "{} 0 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id, row[2],
+                 row[3], row[4], row[5], row[6], row[7], row[8]);
+      continue;
+    }
     if (s == 0) {
       fmt::print(fp, "{} 0 {:.17g}\n", id, row[2]);
       continue;

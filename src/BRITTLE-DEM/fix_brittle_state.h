@@ -15,6 +15,10 @@
    A read_data without it stops at that header line, whose text names the
    command. The rows of the first format (section BRITTLE_STATE, one row
    of integers per atom, written by fix property/atom) are still read.
+   The section also carries the forces and torques of the last step, as
+   restart files do (fix brittle/continue), with the digest of the state
+   they belong to, so that a run continued from a data file starts from
+   the same half kick as the unsplit run.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_BRITTLE_STATE_H
@@ -22,16 +26,20 @@
 
 #include "fix_property_atom.h"
 
+#include <array>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 
 namespace LAMMPS_NS {
 
 class FixBrittleState : public FixPropertyAtom {
  public:
   static constexpr const char *SECTION = "BRITTLE_BONDS";
-  // a line of the section: "atom-ID 0 theta", or "atom-ID s partner-ID
-  // flags l0 a0" for slot s = 1..N, "atom-ID s 0" when the slot is empty
-  static constexpr int COLUMNS = 6;    // packed per line: ID, s, then 4 values
+  // the lines of the section: first "forces yes DIGEST" or "forces no",
+  // then per atom "atom-ID 0 theta [fx fy fz tx ty tz]", and per slot
+  // s = 1..N "atom-ID s partner-ID flags l0 a0", "atom-ID s 0" if empty
+  static constexpr int COLUMNS = 9;    // packed per line: ID, s, then up to 7 values
 
   // "fix ID group property/atom ..." made as this class
   static void add(class LAMMPS *, const std::string &command);
@@ -39,6 +47,10 @@ class FixBrittleState : public FixPropertyAtom {
   static std::string read_command();
 
   FixBrittleState(class LAMMPS *, int, char **);
+
+  // (on every rank) give the forces read from a data file to fix
+  // brittle/continue, once, if every owned atom has them
+  void hand_over_forces(class FixBrittleContinue *);
 
   void read_data_header(char *) override;
   bigint read_data_skip_lines(char *) override;
@@ -52,9 +64,17 @@ class FixBrittleState : public FixPropertyAtom {
  private:
   bigint announced_lines;    // of the last header line read; -1: none
   int announced_slots;
+  // written: whether the forces of the last step are the state's, and its digest
+  bool writes_forces;
+  uint64_t written_digest;
+  // read: the forces line's verdict, and the owned atoms' forces by atom ID
+  bool file_has_forces;
+  uint64_t file_digest;
+  std::unordered_map<tagint, std::array<double, 6>> read_forces;
   int slots() const;
   bool ours(const char *keyword) const;
   void read_line(char *line, tagint id_offset, class BrittleState &state);
+  void read_forces_line(char *line);
 };
 
 }    // namespace LAMMPS_NS
