@@ -371,6 +371,32 @@ add_test(NAME data_file_needs_fix_keyword
           -var file old-rows.data -var rewrite yes)
 set_tests_properties(data_file_needs_fix_keyword PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: Unknown identifier in data file: 113 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# a damaged BRITTLE_BONDS section (sed expression applied to a data file of
+# the old-rows fixture written again): read_data stops naming the problem
+function(data_bad name edit regex)
+  add_test(NAME data_file_bad_${name}
+    COMMAND bash -c "'${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var data '${CMAKE_CURRENT_SOURCE_DIR}/data' -var out bad_${name} && sed -i '${edit}' bad_${name}.data && '${LMP}' -log none -in '${DECKS}/in.data_bad' -var phase read -var out bad_${name}")
+  set_tests_properties(data_file_bad_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+data_bad(intact "s/^zzz//" "data_bad: read without error")
+data_bad(forces_line "s/^forces .*/forces maybe/"
+  "ERROR: Bond brittle: line 'forces maybe' of the data file's BRITTLE_BONDS section is neither 'forces yes DIGEST' nor 'forces no'")
+data_bad(number "s/^1 3 7 0 /1 3 7 x /"
+  "ERROR: Bond brittle: line '1 3 7 x 1 3.1415926535897931' of the data file's BRITTLE_BONDS section is none of 'atom-ID 0 theta fx fy fz tx ty tz', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'")
+data_bad(missing_forces "s/^1 0 \\([^ ]*\\) .*/1 0 \\1/"
+  "ERROR: Bond brittle: line '1 0 0.00054588017419222488' of the data file's BRITTLE_BONDS section is none of")
+data_bad(slot "s/^1 6 3 0 1 0/1 7 3 0 1 0/"
+  "ERROR: Bond brittle: line '1 7 3 0 1 0' of the data file's BRITTLE_BONDS section names slot 7, beyond the 6 slots of its header line")
+data_bad(atom "s/^5 0 /123456 0 /"
+  "ERROR: Bond brittle: atom ID 123456 in the data file's BRITTLE_BONDS section is not an atom of the data file")
+data_bad(count "s/^113 BRITTLE/112 BRITTLE/"
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: 112 lines for 6 slots per atom should describe 15 atoms with 7 lines each, but 16 atoms have lines \\(atom 16 has 6\\)")
+data_bad(duplicate "s/^2 3 3 0 /5 3 3 0 /"
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: .*\\(atom 5 has 8\\)")
+data_bad(header "s/^113 BRITTLE_BONDS lines, 6/113 BRITTLE_BONDS lines, six/"
+  "ERROR: Bond brittle: cannot read the data file's header line '113 BRITTLE_BONDS lines, six slots per atom")
+data_bad(no_header "/BRITTLE_BONDS lines/d"
+  "ERROR: Bond brittle: the data file has a BRITTLE_BONDS section, but read_data did not pass its header line to fix BRITTLE_STATE: use 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
 # a data file of more slots than the bond style has
 add_test(NAME data_file_slots_refused
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data

@@ -74,9 +74,11 @@ void FixBrittleContinue::setup(int)
     if (torque)
       for (int c = 0; c < 3; c++) torque[i][c] = saved[i][3 + c];
   }
-  if (comm->me == 0)
-    utils::logmesg(lmp, "Bond brittle: the run continues the {} file's step {} with its forces\n",
-                   from_data ? "data" : "restart", saved_step);
+  if (comm->me == 0 && from_data)
+    utils::logmesg(lmp, "Bond brittle: the run continues the data file with its forces\n");
+  else if (comm->me == 0)
+    utils::logmesg(lmp, "Bond brittle: the run continues the restart file's step {} with its "
+                        "forces\n", saved_step);
 }
 
 // the forces in atom->f after a run belong to its last step; write_restart

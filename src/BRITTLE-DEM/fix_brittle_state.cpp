@@ -92,7 +92,7 @@ std::string FixBrittleState::read_command()
 
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
     FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0), writes_forces(false),
-    written_digest(0), file_has_forces(false), file_digest(0)
+    written_digest(0), file_has_forces(false), file_digest(0), lines_read(0)
 {
   wd_header = 1;
 }
@@ -135,6 +135,8 @@ void FixBrittleState::read_data_header(char *line)
                SECTION, nslots, slots(), nslots);
   announced_lines = lines;
   announced_slots = nslots;
+  lines_read = 0;
+  lines_of_atom.clear();
 }
 
 bigint FixBrittleState::read_data_skip_lines(char *keyword)
@@ -167,6 +169,8 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     else read_line(buf, id_offset, state);
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
+  lines_read += n;
+  if (lines_read == announced_lines) check_complete();
   if (!mapped) {
     atom->map_delete();
     atom->map_style = Atom::MAP_NONE;
@@ -206,6 +210,7 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
                utils::trim(line), SECTION, s, announced_slots);
   const int i = atom->map((tagint) tag);
   if (i < 0 || i >= atom->nlocal) return;
+  lines_of_atom[(tagint) tag]++;
   if (s == 0) {
     state.set_theta(i, theta);
     if (file_has_forces) read_forces[(tagint) tag] = f;
@@ -213,6 +218,33 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   }
   if (partner > 0) partner += id_offset;    // GONE_PARTNER (< 0) names no atom
   state.set_slot(i, (int) s - 1, (tagint) partner, (int) flags, l0, a0);
+}
+
+// every atom of the section has its angle line and one line per slot: a
+// header that announces too few lines would leave the last ones unread
+// (read_data takes the next one for a section name, and at the end of the
+// file drops it)
+void FixBrittleState::check_complete()
+{
+  const int want = 1 + announced_slots;
+  tagint bad[2] = {0, 0};
+  for (const auto &a : lines_of_atom)
+    if (a.second != want && a.first > bad[0]) {
+      bad[0] = a.first;
+      bad[1] = a.second;
+    }
+  bigint mine = (bigint) lines_of_atom.size(), atoms = 0;
+  lines_of_atom.clear();
+  MPI_Allreduce(&mine, &atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  tagint any[2];
+  MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
+  const bigint expected = (announced_lines - 1) / want;
+  if (any[0] || atoms != expected || (announced_lines - 1) % want)
+    error->all(FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
+                      "line wrong: {} lines for {} slots per atom should describe {} atoms with "
+                      "{} lines each, but {} atoms have lines{}",
+               SECTION, announced_lines, announced_slots, expected, want, atoms,
+               any[0] ? fmt::format(" (atom {} has {})", any[0], any[1]) : std::string());
 }
 
 // "forces yes DIGEST": the theta lines carry the forces of the state whose

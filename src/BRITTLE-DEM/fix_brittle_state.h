@@ -71,6 +71,10 @@ class FixBrittleState : public FixPropertyAtom {
   bool file_has_forces;
   uint64_t file_digest;
   std::unordered_map<tagint, std::array<double, 6>> read_forces;
+  // lines read of the announced ones, and per owned atom (each needs 1 + slots)
+  bigint lines_read;
+  std::unordered_map<tagint, int> lines_of_atom;
+  void check_complete();
   int slots() const;
   bool ours(const char *keyword) const;
   void read_line(char *line, tagint id_offset, class BrittleState &state);
