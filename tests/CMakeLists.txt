@@ -105,7 +105,7 @@ set_tests_properties(restart_first_format PROPERTIES
 set_tests_properties(launcher_clear PROPERTIES
   PASS_REGULAR_EXPRESSION "pass 2: bond style brittle ok" FAIL_REGULAR_EXPRESSION "ERROR")
 add_test(NAME launcher_restart2data
-  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_BONDS' r2d_test.data && echo state-written")
+  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_BONDS' r2d_test.data && grep -q '^forces yes' r2d_test.data && echo state-written")
 set_tests_properties(launcher_restart2data PROPERTIES DEPENDS launcher_clear
   PASS_REGULAR_EXPRESSION "state-written")
 

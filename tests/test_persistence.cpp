@@ -123,6 +123,50 @@ TEST(Persistence, FaceContactsSurviveRestartAndDataFile)
   compare(straight, data_file_run(false, true), "face crack, N vs N/2 + data file + N/2", 1e-10);
 }
 
+// A restart or data file's forces belong to the state it was written with:
+// moved after read_restart or read_data, the disks start from forces
+// computed at setup, as in the same run that moved them without a file
+// (the restart's first format knew its step only, and put them back).
+namespace {
+// (displace_atoms refuses to run while a restart's per-atom data wait for their fix)
+const char *NUDGE = "variable nudge equal x[7]+0.001\nset atom 7 x ${nudge}";
+const char *DATA_READ = "units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\n"
+                        "newton on off\ncomm_modify vel yes\nbond_style brittle\npair_style zero 1.5\n"
+                        "read_data persistence_nudge.data fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
+                        "special_bonds lj 0 1 1 coul 0 1 1";
+}    // namespace
+
+TEST(Persistence, ForcesOfAnotherStateAreNotPutBack)
+{
+  Snapshot nudged, restarted, from_data;
+  {
+    LammpsSession s;
+    start_scene(s, false);
+    s.cmd("run " + std::to_string(N / 2) + "\n" + NUDGE + "\nrun " + std::to_string(N / 2));
+    nudged = snapshot(s);
+  }
+  {
+    LammpsSession s;
+    start_scene(s, false);
+    s.cmd("run " + std::to_string(N / 2) +
+          "\nwrite_restart persistence_nudge.restart\nwrite_data persistence_nudge.data\nclear");
+    s.cmd("dimension 2\nread_restart persistence_nudge.restart\n" + std::string(NUDGE));
+    s.cmd(MOTION);
+    s.cmd("run " + std::to_string(N / 2));
+    restarted = snapshot(s);
+  }
+  {
+    LammpsSession s;
+    s.cmd(DATA_READ);
+    s.cmd(std::string(NUDGE) + "\n" + MOTION + "\nrun " + std::to_string(N / 2));
+    from_data = snapshot(s);
+  }
+  std::remove("persistence_nudge.restart");
+  std::remove("persistence_nudge.data");
+  compare(nudged, restarted, "undamped, N/2 + nudge + N/2 vs N/2 + restart + nudge + N/2", 1e-10);
+  compare(nudged, from_data, "undamped, N/2 + nudge + N/2 vs N/2 + data file + nudge + N/2", 1e-10);
+}
+
 // the documented route to a data file of atoms and bonds only (issue 13,
 // item 13): read_data cannot skip a BRITTLE_BONDS section, write_data nofix
 // leaves it out; the bonds are then intact and take a new reference state

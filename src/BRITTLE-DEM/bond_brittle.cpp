@@ -796,6 +796,15 @@ void BondBrittle::restore_state()
   nslots = BrittleState::ensure(lmp, std::max(nslots, atom->bond_per_atom));
 }
 
+// (a run would create fix brittle/continue at init, after the user's fixes;
+// here no run follows)
+void BondBrittle::restore_for_writing()
+{
+  restore_state();
+  if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
+    modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+}
+
 // Both atoms of a bond keep a copy of its state. A data file of the first
 // format whose state rows were longer than the 255 characters that
 // read_data reads (6 slots with 5-digit atom IDs) has lost their ends: the

@@ -44,6 +44,9 @@ class BondBrittle : public Bond {
   // re-create the per-atom state storage now, e.g. after read_restart
   // when no run follows (write_data noinit): restores its restart data
   void restore_state();
+  // after read_restart when only write_data or write_restart follow (the
+  // launcher's -r2data): the state, and the forces the file holds
+  void restore_for_writing();
   // stop with an error when the two copies of a bond's state differ
   // (read_data cut a state row short)
   void check_state_rows();

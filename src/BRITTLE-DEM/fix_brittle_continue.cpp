@@ -20,7 +20,8 @@ using namespace FixConst;
 
 FixBrittleContinue::FixBrittleContinue(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), saved(nullptr), pending(false), applied(false), rearmed(false),
-    from_data(false), saved_step(-1), data_digest(0), run_end_step(-1), run_end_digest(0)
+    from_data(false), restored_digest_known(false), saved_step(-1), data_digest(0),
+    restored_digest(0), run_end_step(-1), run_end_digest(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
   restart_global = 1;
@@ -53,6 +54,9 @@ bool FixBrittleContinue::continues_restart(LAMMPS *lmp)
   // a data file keeps no step (reset_timestep may set any): the state decides
   if (fix->from_data) return fix->digest() == fix->data_digest;
   if (fix->saved_step != lmp->update->ntimestep) return false;
+  // the state the file's forces belong to (files of the first format: trusted)
+  if (fix->restored_digest_known && !fix->rearmed && fix->digest() != fix->restored_digest)
+    return false;
   // after a run of no steps (run 0) the forces stay the restart file's, if
   // no command has moved anything since
   return !fix->rearmed || fix->digest() == fix->run_end_digest;
@@ -102,7 +106,10 @@ void FixBrittleContinue::post_run()
 
 bool FixBrittleContinue::forces_current() const
 {
-  return run_end_step == update->ntimestep && digest() == run_end_digest;
+  if (run_end_step == update->ntimestep && digest() == run_end_digest) return true;
+  // a restart file's, before any run (write_data or write_restart after read_restart)
+  return pending && !from_data && restored_digest_known && saved_step == update->ntimestep &&
+      digest() == restored_digest;
 }
 
 void FixBrittleContinue::set_forces(int i, const double *six)
@@ -151,25 +158,41 @@ uint64_t FixBrittleContinue::digest() const
 }
 
 // (on every rank; only rank 0 holds the file) whether the forces saved
-// per atom are those of this step
+// per atom are those of this step, and the digest of the state they belong
+// to. The second format starts with a marker: the first held the flag (0
+// or 1) and the step only
 void FixBrittleContinue::write_restart(FILE *fp)
 {
-  // during a run (restart N) the forces are the step's; the digest, a
-  // collective, only for write_restart between runs (the same on all ranks)
+  // during a run (restart N) the forces are the step's
   const bool valid = update->whichflag != 0 || forces_current();
+  const uint64_t state = digest();
   if (comm->me != 0) return;
-  const double list[2] = {valid ? 1.0 : 0.0, (double) update->ntimestep};
+  double list[4] = {RESTART_FORMAT, valid ? 1.0 : 0.0, (double) update->ntimestep, 0.0};
+  std::memcpy(&list[3], &state, sizeof(state));
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
+  fwrite(list, sizeof(double), 4, fp);
 }
 
+// (on every rank, when the fix is created after read_restart)
 void FixBrittleContinue::restart(char *buf)
 {
-  double list[2];
+  double first;
+  std::memcpy(&first, buf, sizeof(first));
+  if (first != RESTART_FORMAT) {    // the first format: no digest
+    double list[2];
+    std::memcpy(list, buf, sizeof(list));
+    pending = list[0] != 0.0;
+    saved_step = (bigint) list[1];
+    restored_digest_known = false;
+    return;
+  }
+  double list[4];
   std::memcpy(list, buf, sizeof(list));
-  pending = list[0] != 0.0;
-  saved_step = (bigint) list[1];
+  pending = list[1] != 0.0;
+  saved_step = (bigint) list[2];
+  std::memcpy(&restored_digest, &list[3], sizeof(restored_digest));
+  restored_digest_known = true;
 }
 
 int FixBrittleContinue::pack_restart(int i, double *buf)

@@ -61,8 +61,9 @@ class FixBrittleContinue : public Fix {
   // reading them from the setup's forces
   static bool continues_restart(class LAMMPS *);
 
-  // (on every rank) whether the forces kept at the end of the last run
-  // belong to the present state: no command has moved anything since
+  // (on every rank) whether the forces kept at the end of the last run, or
+  // read from a restart file and not yet used, belong to the present state:
+  // no command has moved anything since
   bool forces_current() const;
   // owned atom i's forces and torque: at the end of the last run, or read
   // from a restart or data file
@@ -82,8 +83,12 @@ class FixBrittleContinue : public Fix {
   bool applied;        // this run's setup put them back
   bool rearmed;        // kept over a run of no steps
   bool from_data;      // read from a data file: its digest decides, not the step
+  bool restored_digest_known;    // the restart file holds its state's digest (second format)
+  // the first value of the second restart format (the first began with a flag, 0 or 1)
+  static constexpr double RESTART_FORMAT = -2.0;
   bigint saved_step;   // the step the forces belong to
   uint64_t data_digest;    // of the state the data file's forces belong to
+  uint64_t restored_digest;    // of the state a restart file's forces belong to
   // after a run: its last step and a digest of the state the forces belong to
   bigint run_end_step;
   uint64_t run_end_digest;

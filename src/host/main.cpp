@@ -59,7 +59,7 @@ int main(int argc, char **argv)
 
   if (convert.asked) {
     lammps->input->one(convert.read);
-    if (auto *bond = BondBrittle::of(lammps)) bond->restore_state();
+    if (auto *bond = BondBrittle::of(lammps)) bond->restore_for_writing();
     lammps->input->one(convert.write);
   } else {
     lammps->input->file();
