@@ -102,6 +102,11 @@ add_test(NAME restart_first_format COMMAND ${LMP} -log none -in ${DECKS}/in.rest
   -var data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(restart_first_format PROPERTIES
   PASS_REGULAR_EXPRESSION "format 1 restart: broken 38 ebond 0.002793216683352")
+# restart files of fix brittle/continue's first format (no digest) still continue the run
+add_test(NAME restart_continue_first_format COMMAND ${LMP} -log none -in ${DECKS}/in.continue_format1
+  -var decks ${DECKS} -var data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(restart_continue_first_format PROPERTIES
+  PASS_REGULAR_EXPRESSION "continue format 1: the same" FAIL_REGULAR_EXPRESSION "ERROR")
 set_tests_properties(launcher_clear PROPERTIES
   PASS_REGULAR_EXPRESSION "pass 2: bond style brittle ok" FAIL_REGULAR_EXPRESSION "ERROR")
 add_test(NAME launcher_restart2data
