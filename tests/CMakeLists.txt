@@ -402,6 +402,10 @@ data_bad(header "s/^113 BRITTLE_BONDS lines, 6/113 BRITTLE_BONDS lines, six/"
   "ERROR: Bond brittle: cannot read the data file's header line '113 BRITTLE_BONDS lines, six slots per atom")
 data_bad(no_header "/BRITTLE_BONDS lines/d"
   "ERROR: Bond brittle: the data file has a BRITTLE_BONDS section, but read_data did not pass its header line to fix BRITTLE_STATE: use 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# a data file read and written again at once: the same section, forces and digest included
+add_test(NAME data_file_to_data_file
+  COMMAND bash -c "'${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var data '${CMAKE_CURRENT_SOURCE_DIR}/data' -var out again && '${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var phase read -var out again -var again 1 && grep -q '^forces yes' again.data && diff <(sed -n '/^BRITTLE_BONDS #/,$p' again.data) <(sed -n '/^BRITTLE_BONDS #/,$p' again.again.data) && echo same-section")
+set_tests_properties(data_file_to_data_file PROPERTIES PASS_REGULAR_EXPRESSION "same-section")
 # a data file of more slots than the bond style has
 add_test(NAME data_file_slots_refused
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data

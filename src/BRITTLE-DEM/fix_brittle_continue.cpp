@@ -107,9 +107,11 @@ void FixBrittleContinue::post_run()
 bool FixBrittleContinue::forces_current() const
 {
   if (run_end_step == update->ntimestep && digest() == run_end_digest) return true;
-  // a restart file's, before any run (write_data or write_restart after read_restart)
-  return pending && !from_data && restored_digest_known && saved_step == update->ntimestep &&
-      digest() == restored_digest;
+  // a restart or data file's, before any run (write_data or write_restart
+  // after read_restart or read_data)
+  if (!pending) return false;
+  if (from_data) return digest() == data_digest;
+  return restored_digest_known && saved_step == update->ntimestep && digest() == restored_digest;
 }
 
 void FixBrittleContinue::set_forces(int i, const double *six)
