@@ -77,7 +77,7 @@ Snapshot restarted_run(bool damped, bool face = false)
   return snapshot(s);
 }
 
-Snapshot data_file_run(bool damped, bool face = false)
+Snapshot data_file_run(bool damped, bool face = false, const std::string &before = "")
 {
   const std::string file = "persistence_test.data";
   LammpsSession s;
@@ -89,6 +89,7 @@ Snapshot data_file_run(bool damped, bool face = false)
         "read_data " + file + " fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
         "special_bonds lj 0 1 1 coul 0 1 1");
   s.cmd(MOTION);
+  if (!before.empty()) s.cmd(before);
   s.cmd("run " + std::to_string(N / 2));
   std::remove(file.c_str());
   return snapshot(s);
@@ -107,7 +108,11 @@ TEST(Persistence, DataFileRoundTripContinuesTheTrajectory)
 {
   compare(straight_run(false), data_file_run(false), "undamped, N vs N/2 + data file + N/2",
           1e-10);
-  compare(straight_run(true), data_file_run(true), "damped, N vs N/2 + data file + N/2", 1e-10);
+  const Snapshot damped = straight_run(true);
+  compare(damped, data_file_run(true), "damped, N vs N/2 + data file + N/2", 1e-10);
+  // a run of no steps between keeps the file's forces for the next run
+  compare(damped, data_file_run(true, false, "run 0"), "damped, N vs N/2 + data file + run 0 + N/2",
+          1e-10);
 }
 
 // (a data file of this scene was refused while the state was written as one

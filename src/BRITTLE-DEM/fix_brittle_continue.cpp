@@ -100,7 +100,8 @@ void FixBrittleContinue::post_run()
     for (int c = 0; c < 3; c++) saved[i][c] = f[i][c];
     for (int c = 0; c < 3; c++) saved[i][3 + c] = torque ? torque[i][c] : 0.0;
   }
-  if (applied && (from_data || update->ntimestep == saved_step)) pending = rearmed = true;
+  // (saved_step: for a data file's forces the step at which they were armed)
+  if (applied && update->ntimestep == saved_step) pending = rearmed = true;
   applied = false;
 }
 
