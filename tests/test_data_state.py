@@ -78,11 +78,18 @@ def describe(state_rows):
                 l0_low_words=len(mantissas), partners_6_digits=wide_partners)
 
 
+def body(path):
+    """the dump's bytes after its header"""
+    with open(path, "rb") as f:
+        data = f.read()
+    return data[data.index(b"ITEM: ATOMS"):]
+
+
 def compare(written, read, what):
-    a, b = rows(written), rows(read)
-    same = a == b
+    same = body(written) == body(read)
     detail = ""
     if not same:
+        a, b = rows(written), rows(read)
         diff = sum(x != y for x, y in zip(a, b)) + abs(len(a) - len(b))
         first = next((k for k, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
         detail = f": {diff} of {len(a)} atoms differ, first at row {first}"
@@ -98,13 +105,14 @@ with tempfile.TemporaryDirectory() as d:
         with open(data) as f:
             longest = max(len(l.rstrip("\n")) for l in f)
         check(longest < MAX_LINE, f"written on {writers}: longest data-file line {longest} characters")
-        have = describe(rows(os.path.join(d, out + ".before")))
-        print(f"  state written: {have}")
-        check(have["max_id"] >= 100000 and have["partners_6_digits"] > 0, "6-digit atom IDs")
-        check(have["broken"] > 0 and have["face"] > 0 and have["dropped"] > 0,
-              "broken, face-contact and dropped slots")
-        check(have["turned"] > 0.9 * have["max_id"], "turned disks")
-        check(have["l0_low_words"] > 1000, "reference lengths with full mantissas")
+        if writers == 1:    # the scene (2 ranks build the same one, to round-off)
+            have = describe(rows(os.path.join(d, out + ".before")))
+            print(f"  state written: {have}")
+            check(have["max_id"] >= 100000 and have["partners_6_digits"] > 0, "6-digit atom IDs")
+            check(have["broken"] > 0 and have["face"] > 0 and have["dropped"] > 0,
+                  "broken, face-contact and dropped slots")
+            check(have["turned"] > 0.9 * have["max_id"], "turned disks")
+            check(have["l0_low_words"] > 1000, "reference lengths with full mantissas")
         for readers in ((1, 2) if writers == 1 else (1,)):
             _, t = run(d, readers, deck, ("phase", "read"), ("out", out))
             os.replace(os.path.join(d, out + ".after"), os.path.join(d, f"{out}r{readers}.after"))
