@@ -102,10 +102,15 @@ add_test(NAME restart_first_format COMMAND ${LMP} -log none -in ${DECKS}/in.rest
   -var data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(restart_first_format PROPERTIES
   PASS_REGULAR_EXPRESSION "format 1 restart: broken 38 ebond 0.002793216683352")
+# restart files of fix brittle/continue's first format (no digest) still continue the run
+add_test(NAME restart_continue_first_format COMMAND ${LMP} -log none -in ${DECKS}/in.continue_format1
+  -var decks ${DECKS} -var data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(restart_continue_first_format PROPERTIES
+  PASS_REGULAR_EXPRESSION "continue format 1: the same" FAIL_REGULAR_EXPRESSION "ERROR")
 set_tests_properties(launcher_clear PROPERTIES
   PASS_REGULAR_EXPRESSION "pass 2: bond style brittle ok" FAIL_REGULAR_EXPRESSION "ERROR")
 add_test(NAME launcher_restart2data
-  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_STATE' r2d_test.data && echo state-written")
+  COMMAND bash -c "'${LMP}' -log none -r2data clear_test.restart r2d_test.data && grep -q '^BRITTLE_BONDS' r2d_test.data && grep -q '^forces yes' r2d_test.data && echo state-written")
 set_tests_properties(launcher_restart2data PROPERTIES DEPENDS launcher_clear
   PASS_REGULAR_EXPRESSION "state-written")
 
@@ -223,6 +228,10 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   set_tests_properties(restart_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # the same split by write_data / read_data (the data file carries the forces too)
+  add_test(NAME data_file_continues_the_run
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data)
+  set_tests_properties(data_file_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # LAMMPS built from source with the package in-tree and as a plugin
 # (issue 20): configure with -D BRITTLE_DEM_SOURCE_LAMMPS=DIR after
@@ -360,10 +369,56 @@ if(python_found)
   endforeach()
 endif()
 
-# data files: read_data cuts lines beyond 255 characters; a cut state row is refused
-add_test(NAME data_file_long_rows_refused COMMAND ${LMP} -log none -in ${DECKS}/in.data_rows -var size 8)
-set_tests_properties(data_file_long_rows_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "ERROR: (Incorrect format in BRITTLE_STATE section|Bond brittle: the two atoms of bond [0-9]+-[0-9]+ hold different states)")
+# data files at any size (issue 18): 102,000 disks with 6-digit IDs, broken,
+# face and dropped bonds round-trip exactly (written on 1 and 2 ranks, read
+# on 1 and 2); data files of the first format (BRITTLE_STATE rows) still read
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME data_file_state_round_trip
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_data_state.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(data_file_state_round_trip PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+# read_data without the fix keyword stops at the section's header line, which names the command
+add_test(NAME data_file_needs_fix_keyword
+  COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
+          -var file old-rows.data -var rewrite yes)
+set_tests_properties(data_file_needs_fix_keyword PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Unknown identifier in data file: 113 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# a damaged BRITTLE_BONDS section (sed expression applied to a data file of
+# the old-rows fixture written again): read_data stops naming the problem
+function(data_bad name edit regex)
+  add_test(NAME data_file_bad_${name}
+    COMMAND bash -c "'${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var data '${CMAKE_CURRENT_SOURCE_DIR}/data' -var out bad_${name} && sed -i '${edit}' bad_${name}.data && '${LMP}' -log none -in '${DECKS}/in.data_bad' -var phase read -var out bad_${name}")
+  set_tests_properties(data_file_bad_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+data_bad(intact "s/^zzz//" "data_bad: read without error")
+data_bad(forces_line "s/^forces .*/forces maybe/"
+  "ERROR: Bond brittle: line 'forces maybe' of the data file's BRITTLE_BONDS section is neither 'forces yes DIGEST' nor 'forces no'")
+data_bad(number "s/^1 3 7 0 /1 3 7 x /"
+  "ERROR: Bond brittle: line '1 3 7 x 1 3.1415926535897931' of the data file's BRITTLE_BONDS section is none of 'atom-ID 0 theta fx fy fz tx ty tz', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'")
+data_bad(missing_forces "s/^1 0 \\([^ ]*\\) .*/1 0 \\1/"
+  "ERROR: Bond brittle: line '1 0 0.00054588017419222488' of the data file's BRITTLE_BONDS section is none of")
+data_bad(slot "s/^1 6 3 0 1 0/1 7 3 0 1 0/"
+  "ERROR: Bond brittle: line '1 7 3 0 1 0' of the data file's BRITTLE_BONDS section names slot 7, beyond the 6 slots of its header line")
+data_bad(atom "s/^5 0 /123456 0 /"
+  "ERROR: Bond brittle: atom ID 123456 in the data file's BRITTLE_BONDS section is not an atom of the data file")
+data_bad(count "s/^113 BRITTLE/112 BRITTLE/"
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: 112 lines for 6 slots per atom should describe 15 atoms with 7 lines each, but 16 atoms have lines \\(atom 16 has 6\\)")
+data_bad(duplicate "s/^2 3 3 0 /5 3 3 0 /"
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: .*\\(atom 5 has 8\\)")
+data_bad(header "s/^113 BRITTLE_BONDS lines, 6/113 BRITTLE_BONDS lines, six/"
+  "ERROR: Bond brittle: cannot read the data file's header line '113 BRITTLE_BONDS lines, six slots per atom")
+data_bad(no_header "/BRITTLE_BONDS lines/d"
+  "ERROR: Bond brittle: the data file has a BRITTLE_BONDS section, but read_data did not pass its header line to fix BRITTLE_STATE: use 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# a data file read and written again at once: the same section, forces and digest included
+add_test(NAME data_file_to_data_file
+  COMMAND bash -c "'${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var data '${CMAKE_CURRENT_SOURCE_DIR}/data' -var out again && '${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var phase read -var out again -var again 1 && grep -q '^forces yes' again.data && diff <(sed -n '/^BRITTLE_BONDS #/,$p' again.data) <(sed -n '/^BRITTLE_BONDS #/,$p' again.again.data) && echo same-section")
+set_tests_properties(data_file_to_data_file PROPERTIES PASS_REGULAR_EXPRESSION "same-section")
+# a data file of more slots than the bond style has
+add_test(NAME data_file_slots_refused
+  COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
+          -var file old-rows.data -var rewrite yes -var slots 4 -var how "fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS")
+set_tests_properties(data_file_slots_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section holds 6 state slots per atom, bond_style brittle here has 4: use 'bond_style brittle slots 6' before read_data")
 
 # pairs track's pieces against exact answers: MTS kink, interaction
 # integral, the tracker's exits

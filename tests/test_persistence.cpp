@@ -51,7 +51,10 @@ Snapshot straight_run(bool damped, bool face = false)
 // With damping, forces depend on velocities: a new run's setup evaluates
 // them with full-step velocities where the running integrator uses
 // half-step ones (as for LAMMPS's granular pair styles), so a damped run
-// is compared with the same run split in two.
+// split in two differs from the unsplit one. Restart and data files carry
+// the last step's forces (fix brittle/continue), so a run continued from
+// either follows the unsplit run; the split run shows that the comparison
+// can tell.
 Snapshot split_run()
 {
   LammpsSession s;
@@ -74,18 +77,19 @@ Snapshot restarted_run(bool damped, bool face = false)
   return snapshot(s);
 }
 
-Snapshot data_file_run(bool damped)
+Snapshot data_file_run(bool damped, bool face = false, const std::string &before = "")
 {
   const std::string file = "persistence_test.data";
   LammpsSession s;
-  start_scene(s, damped);
+  start_scene(s, damped, face);
   s.cmd("run " + std::to_string(N / 2) + "\nwrite_data " + file + "\nclear");
   s.cmd("units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\n"
         "newton on off\ncomm_modify vel yes\n"
         "bond_style brittle\npair_style zero 1.5\n"
-        "read_data " + file + " fix BRITTLE_STATE NULL BRITTLE_STATE\n"
+        "read_data " + file + " fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
         "special_bonds lj 0 1 1 coul 0 1 1");
   s.cmd(MOTION);
+  if (!before.empty()) s.cmd(before);
   s.cmd("run " + std::to_string(N / 2));
   std::remove(file.c_str());
   return snapshot(s);
@@ -95,29 +99,81 @@ Snapshot data_file_run(bool damped)
 TEST(Persistence, RestartRoundTripContinuesTheTrajectory)
 {
   compare(straight_run(false), restarted_run(false), "undamped, N vs N/2 + restart + N/2", 1e-10);
-  compare(split_run(), restarted_run(true), "damped, N/2 + N/2 vs N/2 + restart + N/2", 1e-10);
+  const Snapshot damped = straight_run(true);
+  EXPECT_GT(difference(damped, split_run()).x, 1e-10) << "a damped run split in two differs";
+  compare(damped, restarted_run(true), "damped, N vs N/2 + restart + N/2", 1e-10);
 }
 
 TEST(Persistence, DataFileRoundTripContinuesTheTrajectory)
 {
   compare(straight_run(false), data_file_run(false), "undamped, N vs N/2 + data file + N/2",
           1e-10);
-  compare(split_run(), data_file_run(true), "damped, N/2 + N/2 vs N/2 + data file + N/2", 1e-10);
+  const Snapshot damped = straight_run(true);
+  compare(damped, data_file_run(true), "damped, N vs N/2 + data file + N/2", 1e-10);
+  // a run of no steps between keeps the file's forces for the next run
+  compare(damped, data_file_run(true, false, "run 0"), "damped, N vs N/2 + data file + run 0 + N/2",
+          1e-10);
 }
 
-// (a data file of this scene is refused: its face flags make state rows
-// longer than read_data's 255 characters; see tests/decks/in.data_rows)
-TEST(Persistence, FaceContactsSurviveRestart)
+// (a data file of this scene was refused while the state was written as one
+// row per atom: its face flags made rows longer than read_data's 255
+// characters; the BRITTLE_BONDS section has no such limit)
+TEST(Persistence, FaceContactsSurviveRestartAndDataFile)
 {
   const Snapshot straight = straight_run(false, true);
   const Snapshot plain = straight_run(false, false);
   // the face contacts act (the trajectory is not that of the intact lattice)
   EXPECT_GT(difference(straight, plain).x, 1e-6);
   compare(straight, restarted_run(false, true), "face crack, N vs N/2 + restart + N/2", 1e-10);
+  compare(straight, data_file_run(false, true), "face crack, N vs N/2 + data file + N/2", 1e-10);
+}
+
+// A restart or data file's forces belong to the state it was written with:
+// moved after read_restart or read_data, the disks start from forces
+// computed at setup, as in the same run that moved them without a file
+// (the restart's first format knew its step only, and put them back).
+namespace {
+// (displace_atoms refuses to run while a restart's per-atom data wait for their fix)
+const char *NUDGE = "variable nudge equal x[7]+0.001\nset atom 7 x ${nudge}";
+const char *DATA_READ = "units lj\ndimension 2\nboundary p p p\natom_style hybrid sphere bond\n"
+                        "newton on off\ncomm_modify vel yes\nbond_style brittle\npair_style zero 1.5\n"
+                        "read_data persistence_nudge.data fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS\n"
+                        "special_bonds lj 0 1 1 coul 0 1 1";
+}    // namespace
+
+TEST(Persistence, ForcesOfAnotherStateAreNotPutBack)
+{
+  Snapshot nudged, restarted, from_data;
+  {
+    LammpsSession s;
+    start_scene(s, false);
+    s.cmd("run " + std::to_string(N / 2) + "\n" + NUDGE + "\nrun " + std::to_string(N / 2));
+    nudged = snapshot(s);
+  }
+  {
+    LammpsSession s;
+    start_scene(s, false);
+    s.cmd("run " + std::to_string(N / 2) +
+          "\nwrite_restart persistence_nudge.restart\nwrite_data persistence_nudge.data\nclear");
+    s.cmd("dimension 2\nread_restart persistence_nudge.restart\n" + std::string(NUDGE));
+    s.cmd(MOTION);
+    s.cmd("run " + std::to_string(N / 2));
+    restarted = snapshot(s);
+  }
+  {
+    LammpsSession s;
+    s.cmd(DATA_READ);
+    s.cmd(std::string(NUDGE) + "\n" + MOTION + "\nrun " + std::to_string(N / 2));
+    from_data = snapshot(s);
+  }
+  std::remove("persistence_nudge.restart");
+  std::remove("persistence_nudge.data");
+  compare(nudged, restarted, "undamped, N/2 + nudge + N/2 vs N/2 + restart + nudge + N/2", 1e-10);
+  compare(nudged, from_data, "undamped, N/2 + nudge + N/2 vs N/2 + data file + nudge + N/2", 1e-10);
 }
 
 // the documented route to a data file of atoms and bonds only (issue 13,
-// item 13): read_data cannot skip a BRITTLE_STATE section, write_data nofix
+// item 13): read_data cannot skip a BRITTLE_BONDS section, write_data nofix
 // leaves it out; the bonds are then intact and take a new reference state
 TEST(Persistence, DataFileWithoutTheStateKeepsAtomsAndBonds)
 {

@@ -12,6 +12,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_brittle_continue.h"
+#include "fix_brittle_state.h"
 #include "fix_brittle_rotation.h"
 #include "force.h"
 #include "memory.h"
@@ -511,6 +512,10 @@ void BondBrittle::init_style()
   // after the user's fixes (and the rotation fix), so its setup runs last
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
     modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+  // the forces a data file carried go to it, at the first init after read_data
+  auto *store = dynamic_cast<FixBrittleState *>(modify->fix[modify->find_fix(BrittleState::FIX_ID)]);
+  auto *cont = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
+  if (store && cont) store->hand_over_forces(cont);
   state.bind(lmp);
   collect_stale_slots();
   dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->record_ids();
@@ -791,9 +796,19 @@ void BondBrittle::restore_state()
   nslots = BrittleState::ensure(lmp, std::max(nslots, atom->bond_per_atom));
 }
 
-// Both atoms of a bond keep a copy of its state. A data file whose state
-// rows were longer than the 255 characters that read_data reads (6 slots
-// with 5-digit atom IDs) has lost their ends: the copies then differ.
+// (a run would create fix brittle/continue at init, after the user's fixes;
+// here no run follows)
+void BondBrittle::restore_for_writing()
+{
+  restore_state();
+  if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
+    modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+}
+
+// Both atoms of a bond keep a copy of its state. A data file of the first
+// format whose state rows were longer than the 255 characters that
+// read_data reads (6 slots with 5-digit atom IDs) has lost their ends: the
+// copies then differ.
 // Checked for the bonds whose two atoms are on the same rank.
 void BondBrittle::check_state_rows()
 {
@@ -818,11 +833,12 @@ void BondBrittle::check_state_rows()
   if (any[0])
     error->all(FLERR,
                "Bond brittle: the two atoms of bond {}-{} hold different states. The known "
-               "cause is a data file whose {} row was longer than the 255 characters that "
-               "read_data reads, and was cut short: continue from a restart file instead "
-               "(write_restart keeps the whole state), or write the data file with "
-               "'write_data FILE nofix' to keep its atoms and bonds only",
-               any[0], any[1], BrittleState::FIX_ID);
+               "cause is a data file of the first format (section {}, one row per atom) "
+               "whose row was longer than the 255 characters that read_data reads, and was "
+               "cut short: continue from a restart file instead (write_restart keeps the "
+               "whole state); data files written now hold the state in section {}, at any "
+               "size",
+               any[0], any[1], BrittleState::FIX_ID, FixBrittleState::SECTION);
 }
 
 void *BondBrittle::extract(const char *str, int &dim)
