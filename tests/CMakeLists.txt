@@ -357,3 +357,46 @@ endif()
 add_test(NAME data_file_long_rows_refused COMMAND ${LMP} -log none -in ${DECKS}/in.data_rows -var size 8)
 set_tests_properties(data_file_long_rows_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "ERROR: (Incorrect format in BRITTLE_STATE section|Bond brittle: the two atoms of bond [0-9]+-[0-9]+ hold different states)")
+
+# brittle/lattice (issue 19): the lattice it builds, rebuilt independently at
+# four angles, both units and placements, on 1 and 2 ranks ...
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME lattice_command
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_lattice_command.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lattice_command PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+# ... the tension panel it builds is today's panel to the last digit ...
+foreach(phi 0 PI/6)
+  string(REPLACE "/" "_" tag ${phi})
+  add_test(NAME lattice_command_panel_phi${tag}
+    COMMAND bash -c "cd '${CMAKE_SOURCE_DIR}/examples/tension-panel' && a=$('${LMP}' -log none -in in.panel -var Ld 11 -var phi ${phi} -var build manual | grep 'all digits') && b=$('${LMP}' -log none -in in.panel -var Ld 11 -var phi ${phi} -var build command | grep 'all digits') && echo \"manual: $a\" && echo \"command: $b\" && /usr/bin/python3 -c \"import sys; a, b = float(sys.argv[1].split()[-1]), float(sys.argv[2].split()[-1]); r = abs(b / a - 1); print('relative difference', r); print('same Sigma_max' if r <= 1e-12 else 'FAIL')\" \"$a\" \"$b\"")
+  set_tests_properties(lattice_command_panel_phi${tag} PROPERTIES
+    PASS_REGULAR_EXPRESSION "same Sigma_max" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+endforeach()
+# ... and its refusals name the fault and the fix
+function(lattice_bad name vars regex)
+  add_test(NAME lattice_refuses_${name}
+    COMMAND ${LMP} -log none -in ${DECKS}/in.lattice ${vars})
+  set_tests_properties(lattice_refuses_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+lattice_bad(3d "-var;dim;3" "ERROR: Brittle/lattice: the lattice is 2D: it requires 'dimension 2'")
+lattice_bad(no_diameter "-var;style;bond"
+  "ERROR: Brittle/lattice: the atom style has no disk diameter, mass, spin or torque: use atom_style hybrid sphere bond")
+lattice_bad(no_bonds "-var;style;sphere;-var;boxbonds;no;-var;bond;none"
+  "ERROR: Brittle/lattice: the atom style has no bonds: use atom_style hybrid sphere bond")
+lattice_bad(newton_bond "-var;newton;on"
+  "ERROR: Brittle/lattice: bond style brittle requires newton_bond off: use 'newton on off'")
+lattice_bad(no_bond_style "-var;bond;none" "ERROR: Brittle/lattice requires bond_style brittle")
+lattice_bad(bonds_per_atom "-var;peratom;2"
+  "ERROR: Brittle/lattice: the box holds 2 bonds per atom, a disk has 6: create the box with 'extra/bond/per/atom 6'")
+lattice_bad(periodic "-var;bx;p" "ERROR: Brittle/lattice: the box is periodic in x or y")
+lattice_bad(box_z "-var;zlo;-2" "ERROR: Brittle/lattice: the box's z range \\[-2, 0.5\\] must lie within \\(-d, d\\]")
+lattice_bad(keyword "-var;args;speed 3" "ERROR: Brittle/lattice: unknown keyword speed")
+lattice_bad(diameter "-var;args;d -1" "ERROR: Brittle/lattice: d = -1 must be > 0")
+lattice_bad(density "-var;material;1e4 0.2 -2" "ERROR: Brittle/lattice: density = -2 must be > 0")
+lattice_bad(nu "-var;material;1e4 0.4 2" "ERROR: Bond coeff brittle: nu = 0.4 is outside \\(-1, 1/3\\]")
+lattice_bad(exclude_region "-var;args;exclude nothing" "ERROR: Brittle/lattice: exclude region nothing does not exist")
+lattice_bad(two_placements "-var;args;centroid 0 0" "ERROR: Brittle/lattice: give one of disk X Y or centroid X Y, not both")
+lattice_bad(missing_value "-var;args;phi" "ERROR: Brittle/lattice: keyword phi needs 1 value\\(s\\)")
+lattice_bad(empty_region "-var;place;centroid 0 0;-var;R;0.1"
+  "ERROR: Brittle/lattice: no disk centre of the lattice lies in region body outside the exclude region")
