@@ -400,3 +400,17 @@ lattice_bad(two_placements "-var;args;centroid 0 0" "ERROR: Brittle/lattice: giv
 lattice_bad(missing_value "-var;args;phi" "ERROR: Brittle/lattice: keyword phi needs 1 value\\(s\\)")
 lattice_bad(empty_region "-var;place;centroid 0 0;-var;R;0.1"
   "ERROR: Brittle/lattice: no disk centre of the lattice lies in region body outside the exclude region")
+
+# compute brittle/pieces (issue 19): known cuts on 1, 2, 4 ranks, and a
+# separating panel that fix halt stops at separation on 1 and 2 ranks
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME pieces_stop_at_separation
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_pieces.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(pieces_stop_at_separation PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+bad_input(pieces_no_form "-var;cmd;compute p all brittle/pieces"
+  "ERROR: Illegal compute brittle/pieces command: expected 'compute ID group brittle/pieces groups G1 G2' or '... line x1 y1 x2 y2'")
+bad_input(pieces_group "-var;cmd;compute p all brittle/pieces groups all nothing"
+  "ERROR: Compute brittle/pieces: group nothing does not exist")
+bad_input(pieces_line "-var;cmd;compute p all brittle/pieces line 1 2 1 2"
+  "ERROR: Compute brittle/pieces: the line's two points coincide")
