@@ -11,6 +11,7 @@
 #include "group.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -101,26 +102,54 @@ void ComputeBrittlePieces::intact_bonds()
   start[nlocal] = (int) partners.size();
 }
 
-// propagate the labels over the intact bonds until no label changes on any
-// rank: the minimum (piece labels) or the maximum (reach flags)
+// the pieces within this rank: a union-find over the bonds between local atoms
+void ComputeBrittlePieces::local_pieces()
+{
+  const int nlocal = atom->nlocal;
+  root.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) root[i] = i;
+  for (int i = 0; i < nlocal; i++)
+    for (int k = start[i]; k < start[i + 1]; k++)
+      if (partners[k] < nlocal) {
+        const int a = find_root(i), b = find_root(partners[k]);
+        if (a != b) root[std::max(a, b)] = std::min(a, b);
+      }
+  for (int i = 0; i < nlocal; i++) root[i] = find_root(i);
+}
+
+int ComputeBrittlePieces::find_root(int i)
+{
+  while (root[i] != i) {
+    root[i] = root[root[i]];
+    i = root[i];
+  }
+  return i;
+}
+
+// spread the labels over the intact bonds until no label changes on any
+// rank: each local piece takes the minimum (piece labels) or the maximum
+// (reach flags) of its own labels and of its ghost partners' labels
 void ComputeBrittlePieces::flood(bool minimum)
 {
   const int nlocal = atom->nlocal;
+  auto better = [minimum](double a, double b) { return minimum ? a < b : a > b; };
   int changed_anywhere = 1;
   while (changed_anywhere) {
     comm->forward_comm_compute(this);
-    int changed = 0, again = 1;
-    while (again) {    // to the fixed point within this rank first
-      again = 0;
-      for (int i = 0; i < nlocal; i++)
-        for (int k = start[i]; k < start[i + 1]; k++) {
-          const double lj = label[partners[k]];
-          if (minimum ? lj < label[i] : lj > label[i]) {
-            label[i] = lj;
-            again = changed = 1;
-          }
+    int changed = 0;
+    for (int i = 0; i < nlocal; i++) {
+      double &best = label[root[i]];
+      if (better(label[i], best)) {
+        best = label[i];
+        changed = 1;
+      }
+      for (int k = start[i]; k < start[i + 1]; k++)
+        if (partners[k] >= nlocal && better(label[partners[k]], best)) {
+          best = label[partners[k]];
+          changed = 1;
         }
     }
+    for (int i = 0; i < nlocal; i++) label[i] = label[root[i]];
     MPI_Allreduce(&changed, &changed_anywhere, 1, MPI_INT, MPI_MAX, world);
   }
 }
@@ -131,6 +160,7 @@ void ComputeBrittlePieces::compute_vector()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int *mask = atom->mask;
   intact_bonds();
+  local_pieces();
   label.assign(nall, 0.0);
 
   // pieces: every disk takes the smallest ID of its piece

@@ -12,8 +12,9 @@
        sides of the line), else 0
      2 pieces, single disks included
      3 pieces of two disks or more
-   Found by label propagation over the bonds, with ghost labels by LAMMPS's
-   forward communication (as compute fragment/atom), on any number of ranks.
+   Found by a union-find within each rank and label propagation between
+   ranks, with ghost labels by LAMMPS's forward communication (as compute
+   fragment/atom): the same on any number of ranks.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -47,9 +48,12 @@ class ComputeBrittlePieces : public Compute {
   double line[4];                // x1 y1 x2 y2
   std::vector<double> label;     // per local and ghost atom
   std::vector<int> start, partners;    // intact bonds of local atoms (CSR)
+  std::vector<int> root;               // a local atom's piece within the rank
   double result[3];
 
   void intact_bonds();
+  void local_pieces();
+  int find_root(int i);
   void flood(bool minimum);
   int side(int i) const;    // +1, -1 (or 0 on the line; GROUPS: 1 in G1, -1 in G2)
 };
