@@ -35,7 +35,7 @@ PAIRS = ["intact", "tip"]
 MTS_KINK = -41.4
 DECKS = {"mt": "examples/tension-panel/in.panel", "dent": "examples/tension-panel/in.panel",
          "beam": "examples/beam/in.beam", "biaxial": "examples/biaxial/in.biaxial",
-         "hole": "examples/hole/in.hole"}
+         "hole": "examples/hole/in.hole_study"}
 HOLE_RADII = (10, 20)    # the hole's cases: its radius in d in place of L/d
 BIAXIAL_KINK = -70.5    # MTS, pure mode II
 

@@ -236,13 +236,29 @@ if(python_found)
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_orientation.py ${LMP} ${CMAKE_SOURCE_DIR})
   set_tests_properties(orientation_pairs_tip PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
-# examples/hole at a general angle: builds, grows, and its path tool reports
-add_test(NAME example_hole
-  COMMAND ${LMP} -log none -in in.hole -var R 6 -var phi PI/12 -var nmax 10
+# examples/hole's study deck (benchmarks/orientation.py) at a general angle:
+# builds, grows, and its path tool reports
+add_test(NAME example_hole_study
+  COMMAND ${LMP} -log none -in in.hole_study -var R 6 -var phi PI/12 -var nmax 10
     -var ruptures ${CMAKE_CURRENT_BINARY_DIR}/hole.ruptures -var pathinc ${CMAKE_CURRENT_BINARY_DIR}/hole_path.inc
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/hole)
-set_tests_properties(example_hole PROPERTIES
+set_tests_properties(example_hole_study PROPERTIES
   PASS_REGULAR_EXPRESSION "hole: first rupture at \\([-0-9.]+, [-0-9.]+\\): [0-9.]+ d from the equator")
+# examples/hole, the 30-line SI deck, with 2 mm disks: builds with
+# brittle/lattice, breaks, and stops through its fix halt; it runs in a
+# scratch folder whose ../../potentials is the repository's
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hole_example/run)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/potentials ${CMAKE_CURRENT_BINARY_DIR}/potentials SYMBOLIC)
+add_test(NAME example_hole
+  COMMAND ${LMP} -log none -in ${CMAKE_SOURCE_DIR}/examples/hole/in.hole -var d 2e-3
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hole_example/run)
+set_tests_properties(example_hole PROPERTIES
+  PASS_REGULAR_EXPRESSION "Brittle/lattice: [0-9]+ disks.*Fix halt condition for fix-id stop met on step"
+  FAIL_REGULAR_EXPRESSION "ERROR|WARNING: Bond brittle")
+# ... and at most 30 lines that are not comments
+add_test(NAME example_hole_is_short
+  COMMAND bash -c "n=$(grep -v '^[[:space:]]*#' '${CMAKE_SOURCE_DIR}/examples/hole/in.hole' | grep -c -v '^[[:space:]]*$'); echo \"$n lines\"; [ $n -le 30 ] && echo short")
+set_tests_properties(example_hole_is_short PROPERTIES PASS_REGULAR_EXPRESSION "short")
 function(quasistatic_case name regex)
   add_test(NAME quasistatic_${name} COMMAND ${LMP} -log none -in ${DECKS}/in.quasistatic -var case ${name})
   set_tests_properties(quasistatic_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")

@@ -205,6 +205,8 @@ void BrittleLattice::command(int narg, char **arg)
   auto *bond = BondBrittle::of(lmp);
   input->one(fmt::format("bond_coeff {} {:.17g} {:.17g} h {:.17g} damp {:.17g}", btype, E, nu, h,
                          damp));
+  // dampers act on relative velocities, ghosts' too
+  if (damp > 0.0 && !comm->ghost_velocity) input->one("comm_modify vel yes");
   // per-atom masses rule; a per-type mass keeps write_data's file readable
   if (atom->mass && !atom->mass_setflag[type]) input->one(fmt::format("mass {} 1.0", type));
 
