@@ -35,12 +35,15 @@ def launch(ranks, args, cwd):
 
 
 def read_data(path):
-    """atoms (x, y), bonds, and the broken flags of the BRITTLE_STATE section"""
+    """atoms (x, y), bonds, and the broken flags of the BRITTLE_BONDS section (or of the
+    first format's BRITTLE_STATE rows)"""
     sec, atoms, bonds, broken = None, {}, [], set()
     for line in open(path):
         t = line.split()
         if not t:
             continue
+        if t[0] == "forces" and sec == "BRITTLE_BONDS":
+            continue    # the section's first line
         if not re.match(r"^-?[0-9]", t[0]):
             sec = t[0]
             continue
@@ -48,6 +51,11 @@ def read_data(path):
             atoms[int(t[0])] = (float(t[2]), float(t[3]))
         elif sec == "Bonds":
             bonds.append((int(t[2]), int(t[3])))
+        elif sec == "BRITTLE_BONDS" and len(t) == 6 and int(t[1]) > 0:
+            # atom-ID slot partner-ID flags l0 a0
+            a, partner, flags = int(t[0]), int(t[2]), int(t[3])
+            if partner > 0 and flags & 1:
+                broken.add((min(a, partner), max(a, partner)))
         elif sec == "BRITTLE_STATE":
             v = list(map(int, t))    # id, theta (2 ints), then 6 ints a slot: partner, flags, ...
             for s in range((len(v) - 3) // 6):
