@@ -40,7 +40,9 @@ HOLE_RADII = (10, 20)    # the hole's cases: its radius in d in place of L/d
 BIAXIAL_KINK = -70.5    # MTS, pure mode II
 # the beam's MTS kink from its K_II/K_I = 0.355 measured by the interaction
 # integral (pairs track, L/d 176, domains 2-6, 4-12 and 8-24 d: 0.359, 0.356,
-# 0.354), against MODEL.md 5.2's 0.529 from the paper's formulas
+# 0.354), against MODEL.md 5.2's 0.529 from the paper's formulas; the
+# crack-opening displacement gives 0.39-0.43 (-34.8..-36.8 deg,
+# benchmarks/beam_mode_mixity.py)
 BEAM_KINK_MEASURED = -32.7
 
 
