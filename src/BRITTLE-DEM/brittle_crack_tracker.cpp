@@ -167,22 +167,17 @@ CrackTracker::Line CrackTracker::line_at(int t, int max_walk) const
 
   // fit a line to the centroids of the triangles the crack crossed
   std::vector<double> cx{tri[t].cx}, cy{tri[t].cy};
-  int came = entry, cur = other_triangle(entry, t);
-  while (cur >= 0 && nbroken[cur] == 2 && (int) cx.size() < max_walk) {
-    cx.push_back(tri[cur].cx);
-    cy.push_back(tri[cur].cy);
-    int next_edge = -1;
-    for (int e : tri[cur].e)
-      if (e != came && is_broken[e]) next_edge = e;
-    came = next_edge;
-    cur = other_triangle(next_edge, cur);
-  }
+  walk_back(t, [&](int, int o) {
+    if (o < 0 || nbroken[o] != 2 || (int) cx.size() >= max_walk) return false;
+    cx.push_back(tri[o].cx);
+    cy.push_back(tri[o].cy);
+    return true;
+  });
   Line l{tri[t].cx, tri[t].cy, 0.0, 0.0};
   if (cx.size() == 1) {
     // only the tip: the crack came in across the entry edge
-    const int q = tri[t].e[0] == entry ? 0 : tri[t].e[1] == entry ? 1 : 2;
     double bx, by;
-    beyond(t, q, bx, by);
+    beyond(t, slot_of(t, entry), bx, by);
     const double dx = tri[t].cx - bx, dy = tri[t].cy - by, r = std::hypot(dx, dy);
     l.tx = dx / r;
     l.ty = dy / r;
@@ -210,18 +205,14 @@ CrackTracker::Line CrackTracker::line_at(int t, int max_walk) const
 void CrackTracker::mean_direction(int t, int walk, double fx, double fy, double &dx, double &dy) const
 {
   dx = dy = 0.0;
-  int came = entry_of(t), cur = t;
-  for (int q = 0; q < walk && came >= 0; q++) {
-    const auto stored = lines.find(came);
+  int seen = 0;
+  walk_back(t, [&](int e, int) {
+    if (seen >= walk) return false;
+    const auto stored = lines.find(e);
     dx += stored != lines.end() ? stored->second.tx : fx;
     dy += stored != lines.end() ? stored->second.ty : fy;
-    cur = other_triangle(came, cur);
-    if (cur < 0 || nbroken[cur] != 2) break;
-    int next_edge = -1;
-    for (int e : tri[cur].e)
-      if (e != came && is_broken[e]) next_edge = e;
-    came = next_edge;
-  }
+    return ++seen < walk;
+  });
   const double r = std::hypot(dx, dy);
   if (r > 0.0) dx /= r, dy /= r;
   else dx = fx, dy = fy;
@@ -231,21 +222,16 @@ double CrackTracker::crack_length_behind(int t, double enough) const
 {
   const int entry = entry_of(t);
   // across the entry edge: half the way to the next centroid at least
-  const int q = tri[t].e[0] == entry ? 0 : tri[t].e[1] == entry ? 1 : 2;
   double bx, by;
-  beyond(t, q, bx, by);
+  beyond(t, slot_of(t, entry), bx, by);
   double length = 0.5 * std::hypot(tri[t].cx - bx, tri[t].cy - by);
-  int came = entry, prev = t, cur = other_triangle(entry, t);
-  while (cur >= 0 && length < enough) {
-    length += std::hypot(tri[cur].cx - tri[prev].cx, tri[cur].cy - tri[prev].cy);
-    if (nbroken[cur] != 2) break;    // the other end of the crack, or a branch
-    int next_edge = -1;
-    for (int e : tri[cur].e)
-      if (e != came && is_broken[e]) next_edge = e;
-    came = next_edge;
-    prev = cur;
-    cur = other_triangle(next_edge, cur);
-  }
+  int prev = t;
+  walk_back(t, [&](int, int o) {
+    if (o < 0 || length >= enough) return false;
+    length += std::hypot(tri[o].cx - tri[prev].cx, tri[o].cy - tri[prev].cy);
+    prev = o;
+    return true;
+  });
   return length;
 }
 

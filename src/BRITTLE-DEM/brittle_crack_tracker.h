@@ -42,6 +42,7 @@ class CrackTracker {
   CrackTracker(const std::vector<double> &xy, const std::vector<int> &ends);
 
   const std::vector<Triangle> &triangles() const { return tri; }
+  const std::vector<double> &positions() const { return pos; }    // the disks', 2 each
   // the triangle of disk k and its partners i, j (-1 if they form none)
   int triangle_of(int k, int i, int j) const;
   // count broken edges: broken[b] for every link
@@ -85,6 +86,25 @@ class CrackTracker {
   void bin_triangles();
 
   int other_triangle(int link, int t) const;
+  // which of t's edges (0, 1, 2) link e is
+  int slot_of(int t, int e) const { return tri[t].e[0] == e ? 0 : tri[t].e[1] == e ? 1 : 2; }
+  // Back along the crack from tip t: visit(e, o) for the entry edge e and
+  // the triangle o beyond it (-1 at a free edge), then on across o's other
+  // broken edge while o is one the crack crossed (two broken edges) and
+  // visit returns true.
+  template <class Visit> void walk_back(int t, Visit visit) const
+  {
+    int came = entry_of(t), cur = t;
+    while (came >= 0) {
+      const int next = other_triangle(came, cur);
+      if (!visit(came, next) || next < 0 || nbroken[next] != 2) return;
+      int onward = -1;
+      for (int e : tri[next].e)
+        if (e != came && is_broken[e]) onward = e;
+      came = onward;
+      cur = next;
+    }
+  }
   // the centroid beyond edge q of triangle t (mirrored where none)
   void beyond(int t, int q, double &x, double &y) const;
 };

@@ -69,7 +69,6 @@ BrittleStaticLattice::BrittleStaticLattice(std::vector<Disk> disks, std::vector<
     std::vector<int> ends(2 * nb);
     for (int b = 0; b < nb; b++) ends[2 * b] = link[b].a, ends[2 * b + 1] = link[b].b;
     tracker.reset(new CrackTracker(xy, ends));
-    xy0 = xy;
   }
   sys.reset(new StaticSystem(n, std::move(rows), std::move(imposed), std::move(xy), options));
 }
@@ -142,7 +141,7 @@ void BrittleStaticLattice::track_tips(std::vector<Critical> &found, double &top)
     for (int e : tri[t].e) type = std::max(type, link[e].type);
     return TipMaterial{bond->youngs_modulus(type), bond->poisson_ratio(type), 2.0 * disk[tri[t].v[0]].radius};
   };
-  for (const TipAdvance &a : evaluate_tips(*tracker, xy0, displacement, fix->tip_domain(), material)) {
+  for (const TipAdvance &a : evaluate_tips(*tracker, displacement, fix->tip_domain(), material)) {
     const int exit = a.advance.exit;
     if (exit < 0 || a.kink.K_eq <= 0.0) continue;
     advancing[exit] = a.advance.line;

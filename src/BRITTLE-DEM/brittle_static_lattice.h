@@ -89,7 +89,6 @@ class BrittleStaticLattice {
   std::unique_ptr<BrittleDEM::CrackTracker> tracker;
   std::map<int, BrittleDEM::CrackTracker::Line> advancing;
 
-  std::vector<double> xy0;    // the disks' positions (pairs track)
   std::vector<char> near_tip;    // disks within r_in of a tip (pairs track)
   void find_tips();
   void track_tips(std::vector<Critical> &found, double &top);

@@ -28,13 +28,13 @@ TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &
 }    // namespace
 
 std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
-                                                  const std::vector<double> &xy,
                                                   const std::vector<double> &u,
                                                   const TipDomainSize &size,
                                                   const std::function<TipMaterial(int)> &material)
 {
   std::vector<TipAdvance> out;
   std::vector<int> near;
+  const std::vector<double> &xy = tracker.positions();
   const auto &tri = tracker.triangles();
   for (int t = 0; t < (int) tri.size(); t++) {
     if (tracker.broken_edges(t) != 1) continue;

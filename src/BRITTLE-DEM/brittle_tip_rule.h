@@ -43,12 +43,12 @@ struct TipAdvance {
   CrackTracker::Advance advance;    // exit < 0: the tip cannot advance
 };
 
-// xy: 2 per disk; u: 3 per disk (ux, uy, rotation); material(t): tip t's.
+// u: 3 per disk (ux, uy, rotation), the disks at the tracker's positions;
+// material(t): tip t's.
 // A tip's domain is at most the crack's length behind it (a short crack,
 // e.g. one just started at a free surface): both radii shrink in proportion,
 // r_out to 1.5 d at least (the first ring of triangles).
-std::vector<TipAdvance> evaluate_tips(const CrackTracker &tracker, const std::vector<double> &xy,
-                                      const std::vector<double> &u, const TipDomainSize &size,
+std::vector<TipAdvance> evaluate_tips(const CrackTracker &tracker, const std::vector<double> &u, const TipDomainSize &size,
                                       const std::function<TipMaterial(int)> &material);
 
 }    // namespace BrittleDEM
