@@ -270,21 +270,15 @@ def cmd_run_quasistatic(args, cases):
     print(f"brittle/quasistatic: {len(todo)} cases to do, one at a time", flush=True)
     workdir = tempfile.mkdtemp(prefix="sweep-qs.")
     start = time.time()
-    failed = 0
-    with open(path, "a") as out:
-        for n, c in enumerate(todo, 1):
-            try:
-                line = run_quasistatic(args, c, workdir)
-            except RuntimeError as e:
-                failed += 1
-                print(f"FAILED {c.key()}: {e}", file=sys.stderr, flush=True)
-                continue
-            out.write(json.dumps(line) + "\n")
-            out.flush()
-            err = line.get("error")
-            err = f"{100 * err:+.2f}% vs LEFM" if isinstance(err, (int, float)) else ""
-            print(f"[{n}/{len(todo)}] {line['key']}: value {line['value']} {err}, {line['process_s']:.1f} s, "
-                  f"{line['peak_rss_mb']} MB | elapsed {(time.time() - start) / 60:.1f} min", flush=True)
+
+    def report(n, _, line):
+        err = line.get("error")
+        err = f"{100 * err:+.2f}% vs LEFM" if isinstance(err, (int, float)) else ""
+        print(f"[{n}/{len(todo)}] {line['key']}: value {line['value']} {err}, {line['process_s']:.1f} s, "
+              f"{line['peak_rss_mb']} MB | elapsed {(time.time() - start) / 60:.1f} min", flush=True)
+
+    # one at a time: a single worker runs the cases in order
+    failed = run_all(todo, lambda c: run_quasistatic(args, c, workdir), path, 1, lambda c: c.key(), report)
     shutil.rmtree(workdir, ignore_errors=True)
     return 1 if failed else 0
 
