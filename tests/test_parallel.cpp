@@ -81,6 +81,15 @@ int nranks()
   return n;
 }
 
+// the unsplit run: a scene set up by start, run N steps on the ranks of comm
+Snapshot straight_run(void (*start)(LammpsSession &), MPI_Comm comm = MPI_COMM_WORLD)
+{
+  LammpsSession s(comm);
+  start(s);
+  s.cmd("run " + std::to_string(N));
+  return snapshot(s);
+}
+
 // run on rank 0 alone, share the answer with every rank
 double on_rank0(const std::function<double()> &work)
 {
@@ -94,13 +103,7 @@ double on_rank0(const std::function<double()> &work)
 TEST(Parallel, TwoRanksGiveTheTrajectoryOfOne)
 {
   ASSERT_GE(nranks(), 2) << "run this test with mpirun -np 2";
-  Snapshot many;
-  {
-    LammpsSession s(MPI_COMM_WORLD);
-    start_scene(s);
-    s.cmd("run " + std::to_string(N));
-    many = snapshot(s);
-  }
+  const Snapshot many = straight_run(start_scene);
   const double diff = on_rank0([&] {
     LammpsSession s(MPI_COMM_SELF);
     start_scene(s);
@@ -125,13 +128,7 @@ TEST(Parallel, RestartFromTwoRanksContinuesOnOne)
   // the file carries the last step's forces (fix brittle/continue): the
   // damped run continues as the unsplit one, not as a run split in two
   const double diff = on_rank0([&] {
-    Snapshot straight;
-    {
-      LammpsSession s(MPI_COMM_SELF);
-      start_scene(s);
-      s.cmd("run " + std::to_string(N));
-      straight = snapshot(s);
-    }
+    const Snapshot straight = straight_run(start_scene, MPI_COMM_SELF);
     LammpsSession s(MPI_COMM_SELF);
     s.cmd("dimension 2\nread_restart " + file +
           "\nfix nve all nve/sphere disc\nfix 2d all enforce2d\nrun " + std::to_string(N / 2));
@@ -167,13 +164,7 @@ void start_drift(LammpsSession &s)
 TEST(Parallel, ForcesFollowTheAtomsToTheFile)
 {
   ASSERT_GE(nranks(), 2) << "run this test with mpirun -np 2";
-  Snapshot straight;
-  {
-    LammpsSession s(MPI_COMM_WORLD);
-    start_drift(s);
-    s.cmd("run " + std::to_string(N));
-    straight = snapshot(s);
-  }
+  const Snapshot straight = straight_run(start_drift);
   const std::string restart = "parallel_drift.restart", data = "parallel_drift.data";
   Snapshot restarted, from_data;
   double crossed = 0.0;
