@@ -4,6 +4,7 @@
 // on fields whose K is known; the tracker's exits (brittle_crack_tracker.h)
 // following a straight line at any lattice angle.
 #include "brittle_crack_tracker.h"
+#include "brittle_hex_lattice.h"
 #include "brittle_mts.h"
 #include "brittle_tip_integral.h"
 
@@ -33,13 +34,11 @@ struct Patch {
 Patch hex_patch(double phi, double R)
 {
   Patch p;
-  const double a1x = std::cos(phi), a1y = std::sin(phi);
-  const double a2x = std::cos(phi + PI / 3), a2y = std::sin(phi + PI / 3);
-  const double ox = -(a1x + a2x) / 3.0, oy = -(a1y + a2y) / 3.0;
+  const HexLattice L = HexLattice::with_centroid_at(1.0, phi, 0.0, 0.0);
   const int n = (int) (R * 1.2) + 2;
   for (int i = -n; i <= n; i++)
     for (int j = -n; j <= n; j++) {
-      const double x = ox + i * a1x + j * a2x, y = oy + i * a1y + j * a2y;
+      const double x = L.ox + i * L.e1x + j * L.e2x, y = L.oy + i * L.e1y + j * L.e2y;
       if (std::hypot(x, y) <= R) p.xy.insert(p.xy.end(), {x, y});
     }
   const int m = (int) p.xy.size() / 2;
