@@ -175,8 +175,6 @@ bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "
 bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both" "ERROR: Fix brittle/break: pairs must be intact, any, tip or track, got both")
 bad_input(break_tip_domain "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_domain 3 2"
   "ERROR: Fix brittle/break: tip_domain needs 0 < r_in < r_out \\(in disk diameters\\), got 3 2")
-bad_input(break_track_in_a_run "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track;-var;steps;5"
-  "ERROR: Fix brittle/break: pairs track is implemented in brittle/quasistatic only; use pairs tip or intact in a run")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
@@ -232,6 +230,14 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME data_file_continues_the_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data)
   set_tests_properties(data_file_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # pairs track: the reference positions and tip lines come back too
+  add_test(NAME restart_continues_the_run_track
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
+  set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # pairs track in a run against the exact solver, and on 2 ranks
+  add_test(NAME tip_track_in_a_run
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_tip_track_dynamic.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(tip_track_in_a_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # LAMMPS built from source with the package in-tree and as a plugin
 # (issue 20): configure with -D BRITTLE_DEM_SOURCE_LAMMPS=DIR after

@@ -12,6 +12,10 @@ differ by 1 ulp); the velocities' difference is printed.
 
     test_continuation.py LAUNCHER MPIEXEC SOURCE_DIR [data]
 
+With "track" the deck's fix brittle/break uses pairs track (crack tips by
+the interaction integral, brittle_tip_track.h): its reference positions
+and tip lines must come back from the restart file, damped only.
+
 With "data" the run is split by write_data / read_data instead (the data
 file carries the lattice state, velocities, spins and the last step's
 forces; the deck sets the step again with reset_timestep). read_data
@@ -29,6 +33,7 @@ import numpy as np
 
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
 via_data = len(sys.argv) > 4 and sys.argv[4] == "data"
+track = len(sys.argv) > 4 and sys.argv[4] == "track"
 deck = os.path.join(src, "tests", "decks", "in.checkpoint")
 failures = []
 
@@ -43,7 +48,7 @@ def run(d, ranks, *pairs):
     cmd = [lmp, "-in", deck, "-log", "none", "-screen", "none"]
     if ranks > 1:
         cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
-    for k, v in pairs:
+    for k, v in pairs + ((("pairs", "track"),) if track else ()):
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
     if p.returncode != 0:
@@ -65,7 +70,7 @@ def state(path):
 
 
 with tempfile.TemporaryDirectory() as d:
-    for damp in (0.05, 0.0):
+    for damp in ((0.05,) if track else (0.05, 0.0)):
         for ranks in (1, 2):
             tag = f"d{round(damp * 100)}n{ranks}"    # no dots: the deck tests the name in an if
             # where bonds break: the unsplit run's records

@@ -30,14 +30,15 @@ TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &
 std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker,
                                                   const std::vector<double> &u,
                                                   const TipDomainSize &size,
-                                                  const std::function<TipMaterial(int)> &material)
+                                                  const std::function<TipMaterial(int)> &material,
+                                                  const std::function<bool(int)> &wanted)
 {
   std::vector<TipAdvance> out;
   std::vector<int> near;
   const std::vector<double> &xy = tracker.positions();
   const auto &tri = tracker.triangles();
   for (int t = 0; t < (int) tri.size(); t++) {
-    if (tracker.broken_edges(t) != 1) continue;
+    if (tracker.broken_edges(t) != 1 || (wanted && !wanted(t))) continue;
     const CrackTracker::Line l = tracker.line_at(t);
     const TipMaterial m = material(t);
     const double behind = tracker.crack_length_behind(t, size.r_out * m.d);

@@ -44,12 +44,13 @@ struct TipAdvance {
 };
 
 // u: 3 per disk (ux, uy, rotation), the disks at the tracker's positions;
-// material(t): tip t's.
+// material(t): tip t's; wanted(t): whether to evaluate tip t (all if empty).
 // A tip's domain is at most the crack's length behind it (a short crack,
 // e.g. one just started at a free surface): both radii shrink in proportion,
 // r_out to 1.5 d at least (the first ring of triangles).
 std::vector<TipAdvance> evaluate_tips(const CrackTracker &tracker, const std::vector<double> &u, const TipDomainSize &size,
-                                      const std::function<TipMaterial(int)> &material);
+                                      const std::function<TipMaterial(int)> &material,
+                                      const std::function<bool(int)> &wanted = {});
 
 }    // namespace BrittleDEM
 

@@ -10,7 +10,9 @@
 #include "brittle_lattice_factor.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
+#include "brittle_tip_track.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -28,7 +30,9 @@ using namespace FixConst;
 using namespace BrittleDEM;
 
 namespace {
-constexpr int PACK = 9;    // doubles per rupture in the all-gather
+constexpr int PACK = 14;    // doubles per rupture in the all-gather
+// pairs track: a bond strain above this at the first setup means a loaded lattice
+constexpr double LOADED_STRAIN = 1.0e-8;
 BondSample sample(const BondBrittle::DiskBond &b)
 {
   return {b.ex, b.ey, b.N, b.T, b.dn, b.dt};
@@ -43,7 +47,8 @@ BondSample sample(const BondBrittle::DiskBond &b)
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::TIP),
     file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
-    peratom(nullptr), released_total(0.0), released_before(0.0), break_step(-1)
+    peratom(nullptr), reference(nullptr), reference_set(false), released_total(0.0), released_before(0.0),
+    break_step(-1)
 {
   if (narg < 6)
     error->all(FLERR, "Illegal fix brittle/break command: expected "
@@ -149,8 +154,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = 2;
   peratom_freq = nevery;
+  if (pairs == PairSet::TRACK) {
+    tips.reset(new BrittleTipTrack(lmp, tip_size));
+    restart_peratom = 1;
+  }
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
+  if (tips) atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nmax; i++) peratom[i][0] = peratom[i][1] = 0.0;
   for (double &s : stats) s = 0.0;
 }
@@ -158,6 +168,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
 FixBrittleBreak::~FixBrittleBreak()
 {
   atom->delete_callback(id, Atom::GROW);
+  if (tips) atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(reference);
   memory->destroy(kic);
   memory->destroy(kic_eff);
   memory->destroy(peratom);
@@ -180,6 +192,21 @@ void FixBrittleBreak::init()
     kic_eff[t] = alpha * kic[t];
   }
   if (!record_path.empty() && !record && comm->me == 0) open_record();
+  if (tips) {
+    // ghosts out to where the tips read the lattice, and their data each check
+    state.bind(lmp);
+    comm_forward = BrittleTipTrack::comm_size(state.nslots);
+    double dmax = 0.0, all = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) dmax = std::max(dmax, 2.0 * atom->radius[i]);
+    MPI_Allreduce(&dmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    const double need = tips->ghost_cutoff(all);
+    if (comm->cutghostuser < need) {
+      if (comm->me == 0)
+        utils::logmesg(lmp, "Fix brittle/break: pairs track reads the lattice up to {:.6g} from a tip: "
+                            "comm cutoff raised from {:.6g} to {:.6g}\n", need, comm->cutghostuser, need);
+      comm->cutghostuser = need;
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -232,9 +259,7 @@ void FixBrittleBreak::open_record()
 // outputs at the start of a run, without breaking
 void FixBrittleBreak::setup(int)
 {
-  if (pairs == PairSet::TRACK && update->nsteps > 0)
-    error->all(FLERR, "Fix brittle/break: pairs track is implemented in brittle/quasistatic only; "
-                      "use pairs tip or intact in a run");
+  if (tips && !reference_set) set_reference();
   check(false);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
   lattice_checked = true;
@@ -383,12 +408,16 @@ void FixBrittleBreak::check(bool allow_break)
   double inv_kic = 0.0, cached_h = -1.0;
   int cached_type = -1, cached_disk = -1;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
+  // pairs track: the tips first; the disks near one, and the pairs of a
+  // triangle a crack has entered, are theirs (as in brittle/quasistatic)
+  if (tips) tips->prepare(this, state, reference);
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
     count_slots(k, counts);
     const BondBrittle::DiskBond *bonds;
     const int n = bond->sampled_bonds(k, bonds);
     if (!(mask[k] & groupbit) || n < 2) continue;
+    if (tips && tips->near_tip(k)) continue;
 
     auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
     auto sample_of = [&](int q) { return sample(bonds[q]); };
@@ -404,8 +433,9 @@ void FixBrittleBreak::check(bool allow_break)
       }
       return constants;
     };
-    for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int, int, int ci, int oi,
+    for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
                                                                               const PairStress &p) {
+      if (tips && tips->entered(k, bonds[i].partner, bonds[j].partner)) return;
       const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
       constants_of(ci);    // inv_kic of this pair's bond type
       const double ratio = p.K_tt * inv_kic;
@@ -421,11 +451,14 @@ void FixBrittleBreak::check(bool allow_break)
     });
   }
 
+  if (tips) add_tip_advances(mine, counts[2], allow_break);
+
   double all[3];
   MPI_Allreduce(counts, all, 2, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&counts[2], &all[2], 1, MPI_DOUBLE, MPI_MAX, world);
 
-  const std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
+  std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
+  if (tips) book_tip_advances(breaks);
   apply(breaks);
   const double nbreak = (double) breaks.size();
   stats[0] = all[0] - nbreak;
@@ -438,6 +471,72 @@ void FixBrittleBreak::check(bool allow_break)
   }
   for (const Rupture &r : breaks) released_total += r.released;
   stats[4] = released_total;
+}
+
+/* ----------------------------------------------------------------------
+   pairs track: the tips this rank owns whose K_eq reaches K_IC (no
+   lattice factor: a tip reads K itself) break their exit bond
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::add_tip_advances(std::vector<Rupture> &mine, double &top, bool allow_break)
+{
+  for (const BrittleTipTrack::Advance &a : tips->tips([&](int type) { return kic[type]; })) {
+    top = std::max(top, a.ratio);
+    if (!allow_break || a.ratio < 1.0) continue;
+    Rupture r{a.a, a.b, a.ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0};
+    r.tip = true;
+    std::copy(a.line, a.line + 4, r.line);
+    mine.push_back(r);
+  }
+}
+
+// the energy a tip's exit bond releases, from the sample of the rank that
+// owns its first atom; the lines of the advances kept (on every rank)
+void FixBrittleBreak::book_tip_advances(std::vector<Rupture> &breaks)
+{
+  std::vector<double> mine(breaks.size(), 0.0), all(breaks.size(), 0.0);
+  for (size_t q = 0; q < breaks.size(); q++) {
+    const Rupture &r = breaks[q];
+    const int ia = atom->map(r.a);
+    if (!r.tip || ia < 0 || ia >= atom->nlocal) continue;
+    const BondBrittle::DiskBond *bonds;
+    const int n = bond->sampled_bonds(ia, bonds);
+    for (int m = 0; m < n; m++)
+      if (atom->tag[bonds[m].partner] == r.b)
+        mine[q] = rupture_release(bonds[m].N, bonds[m].T, bonds[m].dn, bonds[m].dt);
+  }
+  MPI_Allreduce(mine.data(), all.data(), (int) breaks.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (size_t q = 0; q < breaks.size(); q++) {
+    if (!breaks[q].tip) continue;
+    breaks[q].released = all[q];
+    tips->keep_line(breaks[q].a, breaks[q].b, breaks[q].line);
+  }
+}
+
+// pairs track: the disks' unwrapped positions now are the lattice at rest.
+// Told if its bonds are strained: a loaded lattice (e.g. read from a data
+// file, which does not keep the reference) would hide its load from the tips.
+void FixBrittleBreak::set_reference()
+{
+  double strain = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double xu[3];
+    domain->unmap(atom->x[i], atom->image[i], xu);
+    reference[i][0] = xu[0];
+    reference[i][1] = xu[1];
+    const BondBrittle::DiskBond *bonds;
+    const int n = bond->sampled_bonds(i, bonds);
+    for (int m = 0; m < n; m++)
+      if (!bonds[m].broken) strain = std::max(strain, std::fabs(bonds[m].dn) / (2.0 * atom->radius[i]));
+  }
+  reference_set = true;
+  double most = 0.0;
+  MPI_Allreduce(&strain, &most, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (most > LOADED_STRAIN && comm->me == 0)
+    error->warning(FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
+                          "lattice at rest, but its bonds are strained (largest normal strain {:.3g}), so the "
+                          "tips will not see that load. Start from the unloaded lattice, or continue a loaded "
+                          "run from a restart file (data files do not keep the reference positions)", most);
 }
 
 void FixBrittleBreak::break_bonds(const std::vector<Rupture> &breaks)
@@ -476,8 +575,9 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   std::vector<double> send;
   send.reserve(mine.size() * PACK);
   for (const Rupture &r : mine)
-    send.insert(send.end(), {(double) r.a, (double) r.b, r.ratio, r.K, r.xm, r.ym,
-                             (double) r.disk, (double) r.other, r.released});
+    send.insert(send.end(), {(double) r.a, (double) r.b, r.ratio, r.K, r.xm, r.ym, (double) r.disk,
+                             (double) r.other, r.released, r.tip ? 1.0 : 0.0, r.line[0], r.line[1],
+                             r.line[2], r.line[3]});
   const int nsend = (int) send.size();
   std::vector<int> sizes(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&nsend, 1, MPI_INT, sizes.data(), 1, MPI_INT, world);
@@ -491,8 +591,10 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   std::vector<Rupture> all;
   for (int q = 0; q < total; q += PACK) {
     const double *v = &recv[q];
-    all.push_back({(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6],
-                   (tagint) v[7], v[8]});
+    Rupture r{(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6], (tagint) v[7], v[8]};
+    r.tip = v[9] != 0.0;
+    std::copy(v + 10, v + 14, r.line);
+    all.push_back(r);
   }
   // by bond, then the largest ratio first, then the smaller disk ID
   std::sort(all.begin(), all.end(), [](const Rupture &p, const Rupture &q) {
@@ -501,9 +603,18 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
     if (p.ratio != q.ratio) return p.ratio > q.ratio;
     return p.disk < q.disk;
   });
-  all.erase(std::unique(all.begin(), all.end(),
-                        [](const Rupture &p, const Rupture &q) { return p.a == q.a && p.b == q.b; }),
-            all.end());
+  // one per bond; a tip's line stays with it whichever finding is kept
+  // (brittle/quasistatic keeps the line of a tip's exit however it breaks)
+  std::vector<Rupture> once;
+  for (const Rupture &r : all) {
+    if (once.empty() || once.back().a != r.a || once.back().b != r.b) {
+      once.push_back(r);
+    } else if (r.tip && !once.back().tip) {
+      std::copy(r.line, r.line + 4, once.back().line);
+      once.back().tip = true;
+    }
+  }
+  all.swap(once);
   if (rule == WORST) {
     // the largest ratio; ties to the smallest bond IDs (the list is sorted by them)
     auto worst = all.begin();
@@ -536,21 +647,45 @@ double FixBrittleBreak::released_energy() const
   return update->ntimestep == break_step ? released_before : released_total;
 }
 
-// the released energy continues across restarts
+// the released energy continues across restarts, and under pairs track
+// whether the reference is set and the tips' lines: released, then the
+// count of the doubles that follow (earlier versions wrote released only)
 // (called on every rank; only rank 0 holds the file)
 void FixBrittleBreak::write_restart(FILE *fp)
 {
+  std::vector<double> v{released_total, 0.0};
+  if (tips) {
+    const std::vector<double> lines = tips->kept_lines();
+    v.push_back(reference_set ? 1.0 : 0.0);
+    v.push_back((double) (lines.size() / 6));
+    v.insert(v.end(), lines.begin(), lines.end());
+    v[1] = (double) (v.size() - 2);
+  }
   if (comm->me != 0) return;
-  const int size = sizeof(double);
+  const int size = (int) (v.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(&released_total, sizeof(double), 1, fp);
+  fwrite(v.data(), sizeof(double), v.size(), fp);
 }
 
 void FixBrittleBreak::restart(char *buf)
 {
   restarted = true;
-  std::memcpy(&released_total, buf, sizeof(double));
+  double v[4];
+  std::memcpy(v, buf, sizeof(double));
+  released_total = v[0];
   stats[4] = released_total;
+  if (!tips) return;
+  std::memcpy(v, buf, 2 * sizeof(double));
+  if (v[1] < 2.0)
+    error->all(FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
+                      "positions, tip lines): it was written with another pairs setting");
+  std::memcpy(v, buf, 4 * sizeof(double));
+  reference_set = v[2] != 0.0;
+  const int nlines = (int) v[3];
+  if (v[1] != 2.0 + 6.0 * nlines) error->all(FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
+  std::vector<double> lines(6 * (size_t) nlines);
+  std::memcpy(lines.data(), buf + 4 * sizeof(double), lines.size() * sizeof(double));
+  tips->restore_lines(lines.data(), nlines);
 }
 
 double FixBrittleBreak::compute_vector(int n)
@@ -562,15 +697,74 @@ void FixBrittleBreak::grow_arrays(int nmax)
 {
   memory->grow(peratom, nmax, 2, "brittle/break:peratom");
   array_atom = peratom;
+  if (tips) memory->grow(reference, nmax, 2, "brittle/break:reference");
 }
 
 void FixBrittleBreak::copy_arrays(int i, int j, int)
 {
   peratom[j][0] = peratom[i][0];
   peratom[j][1] = peratom[i][1];
+  if (tips) {
+    reference[j][0] = reference[i][0];
+    reference[j][1] = reference[i][1];
+  }
+}
+
+// the reference positions (pairs track) travel with their atoms
+int FixBrittleBreak::pack_exchange(int i, double *buf)
+{
+  if (!tips) return 0;
+  buf[0] = reference[i][0];
+  buf[1] = reference[i][1];
+  return 2;
+}
+
+int FixBrittleBreak::unpack_exchange(int i, double *buf)
+{
+  if (!tips) return 0;
+  reference[i][0] = buf[0];
+  reference[i][1] = buf[1];
+  return 2;
+}
+
+int FixBrittleBreak::pack_restart(int i, double *buf)
+{
+  buf[0] = 3;
+  buf[1] = reference[i][0];
+  buf[2] = reference[i][1];
+  return 3;
+}
+
+void FixBrittleBreak::unpack_restart(int i, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int q = 0; q < nth; q++) m += static_cast<int>(extra[i][m]);
+  reference[i][0] = extra[i][m + 1];
+  reference[i][1] = extra[i][m + 2];
+}
+
+int FixBrittleBreak::size_restart(int)
+{
+  return 3;
+}
+
+int FixBrittleBreak::maxsize_restart()
+{
+  return 3;
+}
+
+int FixBrittleBreak::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  return tips ? tips->pack_forward(n, list, buf, pbc_flag, pbc) : 0;
+}
+
+void FixBrittleBreak::unpack_forward_comm(int n, int first, double *buf)
+{
+  if (tips) tips->unpack_forward(n, first, buf);
 }
 
 double FixBrittleBreak::memory_usage()
 {
-  return 2.0 * atom->nmax * sizeof(double);
+  return (tips ? 4.0 : 2.0) * atom->nmax * sizeof(double);
 }

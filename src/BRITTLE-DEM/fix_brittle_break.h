@@ -20,6 +20,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #include "fix.h"
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ class FixBrittleBreak : public Fix {
   double compute_vector(int) override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
   // a bond that reached the criterion in this check
@@ -46,6 +55,8 @@ class FixBrittleBreak : public Fix {
     double xm, ym;        // bond midpoint
     tagint disk, other;   // the disk of the pair and the other bond's partner
     double released;      // elastic energy the bond loses by breaking
+    bool tip = false;     // a crack tip's advance (pairs track): disk is the tip's third disk, other 0
+    double line[4] = {0.0, 0.0, 0.0, 0.0};    // its ideal line (BrittleTipTrack::Advance)
   };
   // elastic energy released by the ruptures so far (the same on all ranks).
   // The bond energy of a step is tallied before that step's check, so the
@@ -91,12 +102,20 @@ class FixBrittleBreak : public Fix {
   class BondBrittle *bond;
   BrittleState state;
   double **peratom;      // max K_tt/K_IC of the disk's pairs, damage fraction
+  // pairs track in a run: the tips (brittle_tip_track.h) and every disk's
+  // reference position, set at the first setup
+  std::unique_ptr<class BrittleTipTrack> tips;
+  double **reference;
+  bool reference_set;
   double stats[5];       // intact, broken, broken in the last check, max K_tt/K_IC, released
   double released_total;
   double released_before;    // released_total before the check of break_step
   bigint break_step;
 
   void check(bool allow_break);
+  void add_tip_advances(std::vector<Rupture> &mine, double &top, bool allow_break);
+  void book_tip_advances(std::vector<Rupture> &breaks);
+  void set_reference();
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
   void open_record();

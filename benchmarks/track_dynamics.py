@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""pairs track in a run against the exact quasi-static solver (issue 14).
+
+The MT panel (a/L = 4/22) and the beam, at L/d 22 and 44 (and any --sizes,
+--angles), each run twice with `fix brittle/break ... pairs track`: once by
+brittle/quasistatic (the exact quasi-static growth of the linear lattice),
+once as a slowly loaded dynamic run of the same deck. Per case it prints and
+writes (benchmarks/results/track_dynamics/runs.jsonl):
+- the load at the first rupture, dynamic against exact;
+- the rupture sequences compared front by front (an MT crack has two tips
+  that grow at once in a run, one after the other in the exact solver, so
+  only the order along each front is comparable; each front until it comes
+  within 2 d of its free side): how many of the exact solver's ruptures the
+  run reproduces in the same order before the first difference, and that
+  difference;
+- the beam: the kink over 0.15 L of both (python/crack_path.py).
+
+    /usr/bin/python3 benchmarks/track_dynamics.py [--sizes 22 44] [--angles 0 PI/6] [--launcher build/lmp_brittle]
+"""
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "benchmarks", "results", "track_dynamics")
+DECKS = {"mt": "examples/tension-panel/in.panel", "beam": "examples/beam/in.beam"}
+
+
+def ruptures(path):
+    """(step, a, b, xmid, ymid) of every rupture"""
+    out = []
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                v = line.split()
+                out.append((int(v[0]), int(v[1]), int(v[2]), float(v[3]), float(v[4])))
+    return out
+
+
+def fronts(recs, scene, Ld):
+    """the bonds of each front in the order they broke, while the crack
+    grows as a crack in the body: an MT panel's two fronts are the two
+    sides of its centre, each followed until a rupture comes within 2 d of
+    its free side (then the ligament left is the last 2 d, another problem:
+    benchmarks/orientation.py's path measure stops there too). Ruptures of
+    one step keep the file's order (by atom IDs)."""
+    centre, lo, hi = (Ld - 1) / 2.0, -0.5 + 2.0, Ld - 0.5 - 2.0
+    out, done = {}, set()
+    for step, a, b, x, _ in sorted(recs, key=lambda r: r[0]):
+        side = "one" if scene == "beam" else ("left" if x < centre else "right")
+        if side in done:
+            continue
+        if scene == "mt" and not lo < x < hi:
+            done.add(side)
+            continue
+        out.setdefault(side, []).append((a, b))
+    return out
+
+
+def common_prefix(exact, run, recs_run):
+    """the exact solver's ruptures that the run reproduces in order: ruptures
+    of one step of the run may come in any order among themselves"""
+    step_of = {(a, b): s for s, a, b, _, _ in recs_run}
+    n = 0
+    while n < len(exact) and n < len(run):
+        if exact[n] == run[n]:
+            n += 1
+            continue
+        # a tie of the run's step: the exact solver's next bond broke at the same step
+        if exact[n] in step_of and step_of.get(exact[n]) == step_of.get(run[n]) and exact[n] in run[n:]:
+            k = run.index(exact[n], n)
+            run = run[:n] + [run[k]] + run[n:k] + run[k + 1:]
+            continue
+        break
+    return n, (exact[n] if n < len(exact) else None), (run[n] if n < len(run) else None)
+
+
+def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None):
+    """one run of a deck in tmp (files named after name, default the solver); mpi: the
+    command that starts ranks, e.g. [mpiexec, "-np", "2"]"""
+    name = name or solver
+    result, rup = os.path.join(tmp, f"{name}.json"), os.path.join(tmp, f"{name}.rup")
+    v = {"Ld": Ld, "phi": phi, "pairs": "track", "solver": solver, "result": result, "ruptures": rup}
+    if scene == "mt":
+        v.update(scene="mt", aL="4/22", drop=0.3)
+    else:
+        # the beam rings under its point load: loaded over 160 transits, the
+        # slower of benchmarks/sweep.py's two rates (examples/beam/README.md)
+        v.update(dump="no", series=os.path.join(tmp, f"{name}.series"), nmax=int(1.5 * Ld), transits=160,
+                 kinkfile=os.path.join(tmp, f"{name}.kink.inc"), pathfile=os.path.join(tmp, f"{name}.path.json"),
+                 lattice=os.path.join(tmp, f"{name}.lattice.dump"))
+    cmd = list(mpi) + [launcher, "-in", os.path.join(ROOT, DECKS[scene]), "-log", os.path.join(tmp, f"{name}.log"),
+                       "-screen", "none"]
+    for name, value in v.items():
+        cmd += ["-var", name, str(value)]
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=os.path.join(ROOT, os.path.dirname(DECKS[scene])), capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(" ".join(cmd) + " failed:\n" + open(os.path.join(tmp, f"{name}.log")).read()[-3000:])
+    line = json.loads(open(result).read().strip().splitlines()[-1])
+    return line, ruptures(rup), time.time() - t0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[22, 44])
+    ap.add_argument("--angles", nargs="+", default=["0"])
+    ap.add_argument("--scenes", nargs="+", default=["mt", "beam"])
+    ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    args = ap.parse_args()
+    os.makedirs(RESULTS, exist_ok=True)
+    out = os.path.join(RESULTS, "runs.jsonl")
+    for Ld in args.sizes:
+        for phi in args.angles:
+            for scene in args.scenes:
+                with tempfile.TemporaryDirectory() as tmp:
+                    qs, qs_recs, qs_wall = run_deck(args.launcher, scene, Ld, phi, "quasistatic", tmp)
+                    dyn, dyn_recs, dyn_wall = run_deck(args.launcher, scene, Ld, phi, "dynamic", tmp)
+                fq, fd = fronts(qs_recs, scene, Ld), fronts(dyn_recs, scene, Ld)
+                per = {}
+                for side, seq in fq.items():
+                    n, want, got = common_prefix(seq, fd.get(side, []), dyn_recs)
+                    per[side] = {"exact": len(seq), "same": n, "exact_next": want, "run_next": got}
+                same = sum(p["same"] for p in per.values())
+                total = sum(p["exact"] for p in per.values())
+                # the load at the first rupture: Sigma sqrt(L)/K_IC (panel), P/P_ref (beam)
+                first_q, first_d = (qs["value_first"], dyn["value_first"]) if scene == "mt" else (
+                    qs["ratio"], dyn["ratio_first"])
+                first_err = first_d / first_q - 1.0
+                row = {"scene": scene, "Ld": Ld, "phi": phi, "value_first_exact": first_q,
+                       "value_first_dynamic": first_d, "first_error": first_err, "fronts": per,
+                       "same": same, "exact_ruptures": total, "run_ruptures": len(dyn_recs),
+                       "kink_exact_deg": qs.get("kink_deg"), "kink_dynamic_deg": dyn.get("kink_deg"),
+                       "wall_exact_s": round(qs_wall, 1), "wall_dynamic_s": round(dyn_wall, 1)}
+                with open(out, "a") as f:
+                    f.write(json.dumps(row) + "\n")
+                print(f"{scene} L/d {Ld} phi {phi}: first rupture {first_d:.5f} vs exact "
+                      f"{first_q:.5f} ({100 * first_err:+.3f}%); sequence: {same} of the exact "
+                      f"solver's {total} ruptures in the same order along their fronts "
+                      + "; ".join(f"{s}: {p['same']}/{p['exact']}"
+                                  + (f" (then exact {p['exact_next']}, run {p['run_next']})" if p['same'] < p['exact'] else "")
+                                  for s, p in per.items())
+                      + (f"; kink over 0.15 L {dyn.get('kink_deg')} vs exact {qs.get('kink_deg')} deg" if scene == "beam" else "")
+                      + f"; wall {qs_wall:.0f} s / {dyn_wall:.0f} s", flush=True)
+
+
+if __name__ == "__main__":
+    main()
