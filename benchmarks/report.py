@@ -426,10 +426,12 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
         plain = [r for r in qs if r.get("lattice_factor") in (None, "none")]
         L += quasistatic_section(plain, every, static, results, rel)
         L += lattice_factor_section(qs)
-    orientation = os.path.join(ROOT, "benchmarks", "results", "orientation", "section.md")
-    if os.path.exists(orientation):    # benchmarks/orientation.py report writes it
-        with open(orientation) as f:
-            L += f.read().rstrip("\n").split("\n")
+    # sections that other studies write: benchmarks/orientation.py report, track_dynamics.py report
+    for study in ("orientation", "track_dynamics"):
+        path = os.path.join(ROOT, "benchmarks", "results", study, "section.md")
+        if os.path.exists(path):
+            with open(path) as f:
+                L += f.read().rstrip("\n").split("\n")
     L += ["", "Raw runs, with the command line of each: "
           f"[`{os.path.relpath(results, ROOT)}/runs.jsonl`]({rel(os.path.join(results, 'runs.jsonl'))}).", ""]
     with open(out, "w") as f:

@@ -15,12 +15,16 @@ writes (benchmarks/results/track_dynamics/runs.jsonl):
   difference;
 - the beam: the kink over 0.15 L of both (python/crack_path.py).
 
-    /usr/bin/python3 benchmarks/track_dynamics.py [--sizes 22 44] [--angles 0 PI/6] [--launcher build/lmp_brittle]
+    /usr/bin/python3 benchmarks/track_dynamics.py [--sizes 22 44] [--angles 0 PI/6] [--scenes mt beam] [--launcher build/lmp_brittle]
+    /usr/bin/python3 benchmarks/track_dynamics.py report    # section.md for REPORT.md (benchmarks/report.py)
 """
 import argparse
 import json
+import math
 import os
+import shutil
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -49,15 +53,25 @@ def fronts(recs, scene, Ld):
     one step keep the file's order (by atom IDs)."""
     centre, lo, hi = (Ld - 1) / 2.0, -0.5 + 2.0, Ld - 0.5 - 2.0
     out, done = {}, set()
-    for step, a, b, x, _ in sorted(recs, key=lambda r: r[0]):
+    for step, a, b, x, y in sorted(recs, key=lambda r: r[0]):
         side = "one" if scene == "beam" else ("left" if x < centre else "right")
         if side in done:
             continue
         if scene == "mt" and not lo < x < hi:
             done.add(side)
             continue
-        out.setdefault(side, []).append((a, b))
+        out.setdefault(side, []).append((a, b, x, y))
     return out
+
+
+def path_gap(p, q):
+    """the largest distance (in d) from a rupture midpoint of either list to
+    the nearest of the other: 0 for the same bonds, about 0.5 d where a
+    staircase takes the other side of a lattice step"""
+    if not p or not q:
+        return None
+    near = lambda r, other: min(math.hypot(r[2] - o[2], r[3] - o[3]) for o in other)
+    return max(max(near(r, q) for r in p), max(near(r, p) for r in q))
 
 
 def common_prefix(exact, run, recs_run):
@@ -104,7 +118,49 @@ def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None):
     return line, ruptures(rup), time.time() - t0
 
 
+def section(rows):
+    """REPORT.md's section (benchmarks/report.py includes section.md)"""
+    L = ["", "## Pairs track in a run", "",
+         "fix brittle/break `pairs track` in a dynamic run against the exact quasi-static solver on the same "
+         "deck (`/usr/bin/python3 benchmarks/track_dynamics.py --sizes 22 44 --angles 0 PI/12 PI/6 0.3 "
+         "--scenes mt` and `... --angles 0 PI/6 --scenes beam`; the panel loaded over 40 wave transits, the "
+         "beam over 160). *first*: the load at the first rupture (panel Sigma sqrt(L)/K_IC, beam P/P_ref), "
+         "run against exact; *same order*: the exact solver's ruptures that the run breaks in the same order "
+         "along each front (an MT panel's two fronts, each until it comes within 2 d of its free side); "
+         "*paths within*: the largest distance from a rupture of either to the nearest of the other "
+         "(0.5-1 d: the other side of one lattice step); beam: the kink over 0.15 L.", "",
+         "| case | first, run | exact | error | same order | paths within (d) | kink run / exact (deg) | wall run (s) |",
+         "|" + "---|" * 8]
+    for r in rows:
+        gaps = [p["path_gap_d"] for p in r["fronts"].values() if p.get("path_gap_d") is not None]
+        kink = (f"{r['kink_dynamic_deg']} / {r['kink_exact_deg']}" if r["scene"] == "beam" else "-")
+        L.append(f"| {r['scene']} L/d {r['Ld']} phi {r['phi']} | {r['value_first_dynamic']:.5f} | "
+                 f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | "
+                 f"{max(gaps):.2f} | {kink} | {r['wall_dynamic_s']:.0f} |" if gaps else
+                 f"| {r['scene']} L/d {r['Ld']} phi {r['phi']} | {r['value_first_dynamic']:.5f} | "
+                 f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | - | "
+                 f"{kink} | {r['wall_dynamic_s']:.0f} |")
+    L += ["", "The beam's crack grows unstably from its first rupture (every exact event needs a lower load "
+          "than the one before), so in a run it runs, and its path is the dynamic one: the run's first "
+          "rupture comes 3-4% late at 160 transits (the paper's rule: the same; benchmarks/sweep.py "
+          "extrapolates two rates), and its kink is steeper than the exact growth's.", "",
+          f"Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
+          "the rupture files of both solvers per case beside it."]
+    return L
+
+
+def report():
+    rows = [json.loads(line) for line in open(os.path.join(RESULTS, "runs.jsonl")) if line.strip()]
+    order = {"mt": 0, "beam": 1}
+    rows.sort(key=lambda r: (order[r["scene"]], r["Ld"], r["phi"] != "0", r["phi"]))
+    with open(os.path.join(RESULTS, "section.md"), "w") as f:
+        f.write("\n".join(section(rows)) + "\n")
+    print("wrote", os.path.join(RESULTS, "section.md"))
+
+
 def main():
+    if sys.argv[1:2] == ["report"]:
+        return report()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[22, 44])
     ap.add_argument("--angles", nargs="+", default=["0"])
@@ -119,11 +175,18 @@ def main():
                 with tempfile.TemporaryDirectory() as tmp:
                     qs, qs_recs, qs_wall = run_deck(args.launcher, scene, Ld, phi, "quasistatic", tmp)
                     dyn, dyn_recs, dyn_wall = run_deck(args.launcher, scene, Ld, phi, "dynamic", tmp)
+                    # both rupture files are kept with the results
+                    keep = os.path.join(RESULTS, f"{scene}-Ld{Ld}-phi{phi}".replace("/", "_"))
+                    os.makedirs(keep, exist_ok=True)
+                    for solver in ("quasistatic", "dynamic"):
+                        shutil.copy(os.path.join(tmp, f"{solver}.rup"), os.path.join(keep, f"{solver}.rup"))
                 fq, fd = fronts(qs_recs, scene, Ld), fronts(dyn_recs, scene, Ld)
                 per = {}
                 for side, seq in fq.items():
-                    n, want, got = common_prefix(seq, fd.get(side, []), dyn_recs)
-                    per[side] = {"exact": len(seq), "same": n, "exact_next": want, "run_next": got}
+                    run = fd.get(side, [])
+                    n, want, got = common_prefix([r[:2] for r in seq], [r[:2] for r in run], dyn_recs)
+                    per[side] = {"exact": len(seq), "same": n, "exact_next": want, "run_next": got,
+                                 "path_gap_d": path_gap(seq, run)}
                 same = sum(p["same"] for p in per.values())
                 total = sum(p["exact"] for p in per.values())
                 # the load at the first rupture: Sigma sqrt(L)/K_IC (panel), P/P_ref (beam)
@@ -142,6 +205,7 @@ def main():
                       f"solver's {total} ruptures in the same order along their fronts "
                       + "; ".join(f"{s}: {p['same']}/{p['exact']}"
                                   + (f" (then exact {p['exact_next']}, run {p['run_next']})" if p['same'] < p['exact'] else "")
+                                  + (f", paths within {p['path_gap_d']:.2f} d" if p['path_gap_d'] is not None else "")
                                   for s, p in per.items())
                       + (f"; kink over 0.15 L {dyn.get('kink_deg')} vs exact {qs.get('kink_deg')} deg" if scene == "beam" else "")
                       + f"; wall {qs_wall:.0f} s / {dyn_wall:.0f} s", flush=True)

@@ -40,7 +40,7 @@ with tempfile.TemporaryDirectory() as tmp:
     fq, fd = td.fronts(qs_recs, "mt", Ld), td.fronts(dyn_recs, "mt", Ld)
     check(len(fq) == 2, f"   ... the exact crack has {len(fq)} fronts (2)")
     for side, seq in sorted(fq.items()):
-        n, want, got = td.common_prefix(seq, fd.get(side, []), dyn_recs)
+        n, want, got = td.common_prefix([r[:2] for r in seq], [r[:2] for r in fd.get(side, [])], dyn_recs)
         check(n == len(seq) and n >= 8, f"   ... {side} front: {n} of the exact solver's {len(seq)} ruptures in "
                                         f"its order" + ("" if n == len(seq) else f" (then {want}, the run {got})"))
 

@@ -82,10 +82,10 @@ bool linear_gradient(const double *X, const double *Y, const double *w, double &
 }
 }    // namespace
 
-void TipIntegral::add(const TipTriangle &t, const TipTriangle &field)
+bool TipIntegral::weights(const TipTriangle &t, const TipTriangle &field, TipWeights &out) const
 {
-  // corners and displacements in the tip's frame
-  double X[3], Y[3], q[3], FX[3], FY[3], U[3], V[3];
+  // corners in the tip's frame
+  double X[3], Y[3], q[3], FX[3], FY[3];
   for (int a = 0; a < 3; a++) {
     const double dx = t.x[a] - f.x, dy = t.y[a] - f.y;
     X[a] = f.tx * dx + f.ty * dy;
@@ -94,23 +94,22 @@ void TipIntegral::add(const TipTriangle &t, const TipTriangle &field)
     const double fx = field.x[a] - f.x, fy = field.y[a] - f.y;
     FX[a] = f.tx * fx + f.ty * fy;
     FY[a] = -f.ty * fx + f.tx * fy;
-    U[a] = f.tx * field.ux[a] + f.ty * field.uy[a];
-    V[a] = -f.ty * field.ux[a] + f.tx * field.uy[a];
   }
-  if (q[0] == q[1] && q[1] == q[2]) return;    // q_,j = 0
-  double du[2][2], dq[2];
-  if (!linear_gradient(X, Y, q, dq[0], dq[1]) ||
-      !linear_gradient(FX, FY, U, du[0][0], du[0][1]) ||
-      !linear_gradient(FX, FY, V, du[1][0], du[1][1]))
-    return;
+  if (q[0] == q[1] && q[1] == q[2]) return false;    // q_,j = 0
+  double dq[2];
+  if (!linear_gradient(X, Y, q, dq[0], dq[1])) return false;
+  // the field's displacement gradient du[i][k] = sum_a G[k][a] U_i(a), U in the tip's frame
+  const double a11 = FX[1] - FX[0], a12 = FX[2] - FX[0], a21 = FY[1] - FY[0], a22 = FY[2] - FY[0];
+  const double fdet = a11 * a22 - a12 * a21;
+  if (fdet == 0.0) return false;
+  const double G[2][3] = {{(a21 - a22) / fdet, a22 / fdet, -a21 / fdet},
+                          {(a12 - a11) / fdet, -a12 / fdet, a11 / fdet}};
   const double det = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
-  const double e[2][2] = {{du[0][0], 0.5 * (du[0][1] + du[1][0])},
-                          {0.5 * (du[0][1] + du[1][0]), du[1][1]}};
-  double s[2][2];
-  hooke(E, nu, e, s);
   const double area = 0.5 * std::fabs(det);
+  // C[m][i][k]: the integrand's coefficient of du[i][k], summed over the
   // three-point rule at barycentric (2/3, 1/6, 1/6) (exact for quadratics;
   // its points lie inside, off edges that a crack line may run through)
+  double C[2][2][2] = {};
   for (int p = 0; p < 3; p++) {
     const int b = (p + 1) % 3, c = (p + 2) % 3;
     const double x1 = (4.0 * X[p] + X[b] + X[c]) / 6.0;
@@ -126,18 +125,47 @@ void TipIntegral::add(const TipTriangle &t, const TipTriangle &field)
       ea[1][1] = ga[1][1];
       ea[0][1] = ea[1][0] = 0.5 * (ga[0][1] + ga[1][0]);
       hooke(E, nu, ea, sa);
-      double W = 0.0;
-      for (int i = 0; i < 2; i++)
-        for (int k = 0; k < 2; k++) W += s[i][k] * ea[i][k];
-      double I = 0.0;
-      for (int j = 0; j < 2; j++) {
-        double term = j == 0 ? -W : 0.0;
-        for (int i = 0; i < 2; i++) term += s[i][j] * ga[i][0] + sa[i][j] * du[i][0];
-        I += term * dq[j];
-      }
-      M[m] += area / 3.0 * I;
+      // I = sum_j (s_ij(du) ga_i0 + sa_ij du_i0) dq_j - W(du) dq_0, linear in du
+      for (int ii = 0; ii < 2; ii++)
+        for (int kk = 0; kk < 2; kk++) {
+          double du[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+          du[ii][kk] = 1.0;
+          const double e[2][2] = {{du[0][0], 0.5 * (du[0][1] + du[1][0])},
+                                  {0.5 * (du[0][1] + du[1][0]), du[1][1]}};
+          double s[2][2];
+          hooke(E, nu, e, s);
+          double W = 0.0;
+          for (int i = 0; i < 2; i++)
+            for (int k = 0; k < 2; k++) W += s[i][k] * ea[i][k];
+          double I = 0.0;
+          for (int j = 0; j < 2; j++) {
+            double term = j == 0 ? -W : 0.0;
+            for (int i = 0; i < 2; i++) term += s[i][j] * ga[i][0] + sa[i][j] * du[i][0];
+            I += term * dq[j];
+          }
+          C[m][ii][kk] += area / 3.0 * I;
+        }
     }
   }
+  // U_0 = tx ux + ty uy, U_1 = -ty ux + tx uy
+  const double R[2][2] = {{f.tx, f.ty}, {-f.ty, f.tx}};
+  for (int m = 0; m < 2; m++)
+    for (int a = 0; a < 3; a++)
+      for (int c = 0; c < 2; c++) {
+        double v = 0.0;
+        for (int i = 0; i < 2; i++)
+          for (int k = 0; k < 2; k++) v += C[m][i][k] * G[k][a] * R[i][c];
+        out.w[m][a][c] = v;
+      }
+  return true;
+}
+
+void TipIntegral::add(const TipTriangle &t, const TipTriangle &field)
+{
+  TipWeights w;
+  if (!weights(t, field, w)) return;
+  for (int m = 0; m < 2; m++)
+    for (int a = 0; a < 3; a++) M[m] += w.w[m][a][0] * field.ux[a] + w.w[m][a][1] * field.uy[a];
 }
 
 TipIntensity TipIntegral::result() const

@@ -42,6 +42,12 @@ struct TipIntensity {
   double K_I, K_II;
 };
 
+// a triangle's part of the integral as a linear form of its field
+// corners' displacements: M_m += sum over a, c of w[m][a][c] u_c(a)
+struct TipWeights {
+  double w[2][3][2];
+};
+
 class TipIntegral {
  public:
   TipIntegral(const TipFrame &tip, const TipDomain &domain, double E, double nu);
@@ -50,6 +56,10 @@ class TipIntegral {
   // its area and q from t, its strain from an intact neighbour 'field'
   void add(const TipTriangle &t, const TipTriangle &field);
   TipIntensity result() const;
+  // the integral is linear in the displacements: a triangle's weights
+  // (false if it adds nothing), from the corners' positions only. So a tip
+  // whose domain and cracks stay as they are is evaluated by a dot product.
+  bool weights(const TipTriangle &t, const TipTriangle &field, TipWeights &out) const;
 
  private:
   TipFrame f;

@@ -23,6 +23,7 @@
 #include "brittle_mts.h"
 
 #include <functional>
+#include <map>
 #include <vector>
 
 namespace BrittleDEM {
@@ -43,14 +44,30 @@ struct TipAdvance {
   CrackTracker::Advance advance;    // exit < 0: the tip cannot advance
 };
 
+// What a tip's evaluation takes from the lattice's geometry and cracks
+// alone: its ideal line, frame, material, and the interaction integral as
+// a linear form of the displacements (brittle_tip_integral.h). It holds
+// while no edge of the tracker breaks; a run keeps it between checks.
+struct TipGeometry {
+  CrackTracker::Line line;     // the ideal line
+  double fx, fy;               // the frame's direction
+  TipMaterial material;
+  std::vector<int> disk;       // M_m = sum_q w[4 q + 2 m + c] u[3 disk[q] + c]
+  std::vector<double> w;
+};
+using TipCache = std::map<int, TipGeometry>;    // by tip triangle
+
 // u: 3 per disk (ux, uy, rotation), the disks at the tracker's positions;
-// material(t): tip t's; wanted(t): whether to evaluate tip t (all if empty).
+// material(t): tip t's; wanted(t): whether to evaluate tip t (all if empty);
+// cache: the tips' geometry, reused where present (the caller clears it
+// when an edge breaks).
 // A tip's domain is at most the crack's length behind it (a short crack,
 // e.g. one just started at a free surface): both radii shrink in proportion,
 // r_out to 1.5 d at least (the first ring of triangles).
 std::vector<TipAdvance> evaluate_tips(const CrackTracker &tracker, const std::vector<double> &u, const TipDomainSize &size,
                                       const std::function<TipMaterial(int)> &material,
-                                      const std::function<bool(int)> &wanted = {});
+                                      const std::function<bool(int)> &wanted = {},
+                                      TipCache *cache = nullptr);
 
 }    // namespace BrittleDEM
 

@@ -158,16 +158,24 @@ void BrittleTipTrack::prepare(Fix *fix, const BrittleState &state, double **refe
   fill_owned(state, reference);
   comm->forward_comm_fix(fix);
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  if (!tracker || built_at != neighbor->ncalls || built_nall != nall) build();
+  bool fresh = false;
+  if (!tracker || built_at != neighbor->ncalls || built_nall != nall) {
+    build();
+    fresh = true;
+  }
 
   // broken: either copy's flag, or turned off (type 0), as the static solver's
   std::vector<char> br(links.size(), 0);
-  touched.assign(nall, 0);
   for (size_t b = 0; b < links.size(); b++) {
     const Link &l = links[b];
     br[b] = l.type <= 0 || broken(l.si, l.i) || broken(l.sj, l.j);
-    if (br[b]) touched[l.i] = touched[l.j] = 1;
   }
+  if (!fresh && br == last_broken) return;    // the tips are where they were
+  last_broken = br;
+  cache.clear();
+  touched.assign(nall, 0);
+  for (size_t b = 0; b < links.size(); b++)
+    if (br[b]) touched[links[b].i] = touched[links[b].j] = 1;
   tracker->update(br);
 
   near.assign(nlocal, 0);
@@ -211,7 +219,7 @@ std::vector<BrittleTipTrack::TipCandidate> BrittleTipTrack::candidates() const
     return lowest < nlocal;
   };
   std::vector<TipCandidate> out;
-  for (const TipAdvance &a : evaluate_tips(*tracker, u, size, material, mine)) {
+  for (const TipAdvance &a : evaluate_tips(*tracker, u, size, material, mine, &cache)) {
     const int exit = a.advance.exit;
     if (exit < 0 || a.kink.K_eq <= 0.0) continue;
     const Link &l = links[exit];
@@ -244,6 +252,7 @@ void BrittleTipTrack::keep_line(tagint a, tagint b, const double line[4])
   const auto key = std::make_pair(std::min(a, b), std::max(a, b));
   lines[key] = {line[0], line[1], line[2], line[3]};
   if (!tracker) return;
+  cache.clear();
   const auto range = link_of.equal_range(key);
   for (auto it = range.first; it != range.second; ++it) store_line(it->second);
 }

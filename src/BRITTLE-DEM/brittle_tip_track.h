@@ -14,6 +14,9 @@
    - Each rank builds a crack tracker over its owned and ghost disks
      (again whenever the neighbour lists are rebuilt, as local indices
      change then), and evaluates the tips whose smallest-ID disk it owns.
+     While no bond breaks, a tip's line, frame and integral (a linear form
+     of the displacements) stay as they are: a check then costs a dot
+     product per tip.
      The ghost cutoff (raised by fix brittle/break's init) covers every
      triangle such a tip reads: its integral's domain, and the 64
      triangles a pre-crack's line is fitted to. So the tips' K and
@@ -106,6 +109,8 @@ class BrittleTipTrack : protected Pointers {
   std::multimap<std::pair<tagint, tagint>, int> link_of;    // by atom IDs
   std::map<std::pair<tagint, tagint>, std::array<double, 4>> lines;
   std::vector<char> near, touched;
+  std::vector<char> last_broken;    // the links' broken flags when near, touched and the cache were made
+  mutable BrittleDEM::TipCache cache;    // the tips' geometry while no link breaks
 
   struct TipCandidate {
     Advance advance;
