@@ -42,8 +42,13 @@ BIAXIAL_KINK = -70.5    # MTS, pure mode II
 # integral (pairs track, L/d 176, domains 2-6, 4-12 and 8-24 d: 0.359, 0.356,
 # 0.354), against MODEL.md 5.2's 0.529 from the paper's formulas; the
 # crack-opening displacement gives 0.39-0.43 (-34.8..-36.8 deg,
-# benchmarks/beam_mode_mixity.py)
+# benchmarks/beam_mode_mixity.py). A continuum FE of the deck's geometry
+# (benchmarks/beam_fe.py) gives 0.348 (-32.3) with point supports and
+# 0.350-0.356 (-32.45..-32.8) with the deck's support patches at L/d 176
+# (L/d 88: 0.354-0.371, -32.7..-33.7): the paper's formulas hold for a crack
+# far from the beam's end, not 0.4 L from it.
 BEAM_KINK_MEASURED = -32.7
+BEAM_KINK_FE = -32.3
 
 
 def key(scene, Ld, phi, pairs):
@@ -193,7 +198,9 @@ def summary(r):
 
 def report(args):
     runs = load_runs(os.path.join(RESULTS, "runs.jsonl"))
-    sizes = sorted({int(r["Ld"]) for r in runs.values() if r["scene"] != "hole"})
+    sizes = sorted({int(r["Ld"]) for r in runs.values() if r["scene"] not in ("hole", "biaxial")})
+    # the biaxial plate also at larger sizes, where 0.05 L spans more lattice steps
+    bsizes = sorted({int(r["Ld"]) for r in runs.values() if r["scene"] == "biaxial"})
     table = {}
     for r in runs.values():
         table[(r["scene"], int(r["Ld"]), r["phi_name"], r["pairs"])] = r
@@ -243,8 +250,9 @@ def report(args):
                                             dymax=num(r["dymax"]), near=r["near"], value=r["value"],
                                             reference=r["reference"]))
     out["biaxial"] = []
+    out["biaxial_sizes"] = bsizes
     for pairs in PAIRS:
-        for Ld in sizes:
+        for Ld in bsizes:
             for phi, _ in ANGLES:
                 r = table.get(("biaxial", Ld, phi, pairs))
                 if r:
@@ -291,7 +299,9 @@ def section(out, sizes):
                 L.append(f"| {scene.upper()} 4/22 | {pairs} | {Ld} | " + " | ".join(cells) + " |")
     L += ["", f"Beam: the kink over 0.15 L in degrees (MTS {MTS_KINK} from MODEL.md 5.2's K formulas; "
           f"{BEAM_KINK_MEASURED} from the K_II/K_I that the interaction integral measures on this "
-          "geometry), then (P_max/P_ref).", "",
+          f"geometry; {BEAM_KINK_FE} from a continuum finite-element solution of the deck's geometry, "
+          "-32.45 to -32.8 with its support patches at L/d 176 and -32.7 to -33.7 at L/d 88, "
+          "`benchmarks/beam_fe.py`), then (P_max/P_ref).", "",
           f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
         for Ld in sizes:
@@ -305,7 +315,7 @@ def section(out, sizes):
           f"at the two tips in degrees (MTS {BIAXIAL_KINK}), then (peak Sigma_y sqrt(L) / its value "
           "at the first rupture).", "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
-        for Ld in sizes:
+        for Ld in out.get("biaxial_sizes", sizes):
             cells = []
             for phi, _ in ANGLES:
                 b = next((q for q in out.get("biaxial", []) if q["pairs"] == pairs and q["Ld"] == Ld
