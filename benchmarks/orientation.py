@@ -313,7 +313,10 @@ def section(out, sizes):
             L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
     L += ["", f"Biaxial plate (alpha 60, a/L 0.41, pure shear on the crack): the kinks over 0.05 L "
           f"at the two tips in degrees (MTS {BIAXIAL_KINK}), then (peak Sigma_y sqrt(L) / its value "
-          "at the first rupture).", "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
+          "at the first rupture). L/d 176 and 352 (pairs track only, `run_one` of this script): "
+          "0.05 L spans 8.8 and 17.6 d there, against 4.4 d at L/d 88, where a lattice path's "
+          "direction is resolved to several degrees; the kinks settle near -66 to -68, the mean "
+          "direction over 0.05 L of a crack that turns after its kink.", "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
         for Ld in out.get("biaxial_sizes", sizes):
             cells = []
