@@ -148,3 +148,39 @@ TEST(ContactLaw, LinearRowsAreTheDerivativesOfTheKinematics)
   std::printf("linear rows against central differences: largest error %.2e\n", worst);
   EXPECT_LT(worst, 1e-8);
 }
+
+// the powers of a bond's elastic forces on its two disks add up to minus the
+// rate of its energy: central differences of U along a random motion of the
+// two disks, each end's power computed as seen from that end
+TEST(ContactLaw, EndPowersAreMinusTheRateOfTheBondEnergy)
+{
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double kn = 1.0e4, kt = 5.0e3;
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; trial++) {
+    const double l0 = 1.0 + 0.1 * u(rng);
+    const double a0 = 3.2 * u(rng);
+    Dofs q{u(rng), u(rng), 0, 0, 20.0 * u(rng), 20.0 * u(rng)};
+    const double dir = a0 + 0.5 * (q.thi + q.thj) + 0.3 * u(rng);
+    const double len = l0 * (1.0 + 0.05 * u(rng));
+    q.xj = q.xi + len * std::cos(dir);
+    q.yj = q.yi + len * std::sin(dir);
+    const Dofs v{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};    // velocities and spins
+    auto at = [&](double t) {
+      return Dofs{q.xi + t * v.xi, q.yi + t * v.yi, q.xj + t * v.xj,
+                  q.yj + t * v.yj, q.thi + t * v.thi, q.thj + t * v.thj};
+    };
+    const double h = 1e-6;
+    const double rate = (energy(at(h), l0, a0, kn, kt) - energy(at(-h), l0, a0, kn, kt)) / (2 * h);
+
+    const ContactKinematics k = contact_kinematics(q.xj - q.xi, q.yj - q.yi, l0, a0, q.thi, q.thj);
+    const double N = kn * k.dn, T = kt * k.dt;
+    const double power = end_power(k.ex, k.ey, k.l, l0, N, T, v.xi, v.yi, v.thi) +
+        end_power(-k.ex, -k.ey, k.l, l0, N, T, v.xj, v.yj, v.thj);
+    const double scale = std::fabs(N) + std::fabs(T) + 1e-300;
+    worst = std::max(worst, std::fabs(power + rate) / scale);
+  }
+  std::printf("max |P_i + P_j + dU/dt| / (|N| + |T|) = %.3e over 500 random bonds\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}

@@ -12,6 +12,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_brittle_continue.h"
+#include "fix_brittle_dissipation.h"
 #include "fix_brittle_state.h"
 #include "fix_brittle_rotation.h"
 #include "force.h"
@@ -30,7 +31,7 @@ using namespace BrittleDEM;
 
 BondBrittle::BondBrittle(LAMMPS *lmp) :
     Bond(lmp), youngs(nullptr), poisson(nullptr), thickness(nullptr), damping(nullptr),
-    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), overstep_error(1), accounting(0), dissipated(0.0), sampling(0),
+    nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), overstep_error(1), restart_format(RESTART_FORMAT), accounting(0), dissipated(0.0), damper_power(0.0), booked_step(-1), sampling(0),
     sample_stride(0)
 {
   writedata = 1;
@@ -67,10 +68,13 @@ void BondBrittle::compute(int eflag, int vflag)
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
-  // damping work counts in time steps of a run, not in a setup's force call
-  const bool count_dissipation =
-      accounting && any_damping && !update->setupflag && update->whichflag == 1;
-  double power = 0.0;
+  // the dampers' loads per owned disk, for their power at the full step
+  // (fix BRITTLE/DISSIPATION); the setup's too: the run's first half kick uses them
+  const bool count_dissipation = accounting && any_damping && update->whichflag == 1;
+  if (count_dissipation) {
+    if (damper_loads.size() < 3 * (size_t) nlocal) damper_loads.resize(3 * (size_t) atom->nmax);
+    std::fill(damper_loads.begin(), damper_loads.begin() + 3 * (size_t) nlocal, 0.0);
+  }
   if (sampling) {
     sample_stride = std::max(atom->bond_per_atom, 1);
     if (samples.size() < (size_t) nlocal * sample_stride)
@@ -95,8 +99,7 @@ void BondBrittle::compute(int eflag, int vflag)
     }
     if (b.open) continue;    // an open crack carries no load
     if (b.face) {
-      const double p = apply_face_contact(b, type, i, j, nlocal);
-      if (count_dissipation) power += p;
+      apply_face_contact(b, type, i, j, nlocal, count_dissipation);
       continue;
     }
     const ContactKinematics &k = b.k;
@@ -120,19 +123,71 @@ void BondBrittle::compute(int eflag, int vflag)
       N = std::min(N, 0.0);    // a closed crack pushes, never pulls
       ebond = 0.5 * c.kn * k.dn * k.dn;
     }
-    // the non-elastic part of the forces times the rates: the dampers' power
+    // the non-elastic part of the forces: the dampers' loads
     // (a closed crack that the clamp lets go loses its contact energy here)
     if (count_dissipation && damping[type] > 0.0)
-      power += 0.5 * ((i < nlocal) + (j < nlocal)) *
-          ((N - c.kn * k.dn) * r.dn_dot + (broken ? 0.0 : T - c.kt * k.dt) * r.dt_dot);
+      add_damper_loads(contact_loads(k, l0, N - c.kn * k.dn, broken ? 0.0 : T - c.kt * k.dt), i, j,
+                       nlocal);
 
     apply_loads(contact_loads(k, l0, N, T), i, j, nlocal, ebond);
   }
-  if (count_dissipation) {
-    double all = 0.0;
-    MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-    dissipated += all * update->dt;
+}
+
+void BondBrittle::add_damper_loads(const ContactLoads &L, int i, int j, int nlocal)
+{
+  if (i < nlocal) {
+    damper_loads[3 * i] += L.fx;
+    damper_loads[3 * i + 1] += L.fy;
+    damper_loads[3 * i + 2] += L.torque;
   }
+  if (j < nlocal) {
+    damper_loads[3 * j] -= L.fx;
+    damper_loads[3 * j + 1] -= L.fy;
+    damper_loads[3 * j + 2] += L.torque;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the dampers' work. Velocity Verlet kicks with the damping loads F_d(n)
+   of step n over [t_n - dt/2, t_n + dt/2], taking -dt F_d(n) . v(n) of
+   kinetic energy, v(n) the full-step velocity; booked as the trapezoid
+   rule of that power, so the account at a full step holds half of the
+   last step's kick, as the kinetic energy there does. (Booking F_d(n) .
+   v(n-1/2) dt would leave an error of dt/2 times the dampers' power: first
+   order in dt.)
+------------------------------------------------------------------------- */
+
+double BondBrittle::full_step_damper_power()
+{
+  double **v = atom->v, **omega = atom->omega;
+  const int nlocal = atom->nlocal;
+  double mine = 0.0, all = 0.0;
+  if (damper_loads.size() >= 3 * (size_t) nlocal)
+    for (int i = 0; i < nlocal; i++)
+      mine -= damper_loads[3 * i] * v[i][0] + damper_loads[3 * i + 1] * v[i][1] +
+          damper_loads[3 * i + 2] * omega[i][2];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+// a run that continues the step of the last booking (the run before, or a
+// restart file's) keeps that step's power, from the loads the kick used
+void BondBrittle::start_dissipation()
+{
+  if (!accounting || !any_damping || update->whichflag != 1) return;
+  if (booked_step == update->ntimestep) return;
+  damper_power = full_step_damper_power();
+  booked_step = update->ntimestep;
+}
+
+void BondBrittle::book_dissipation()
+{
+  if (!accounting || !any_damping || booked_step == update->ntimestep) return;
+  const double p = full_step_damper_power();
+  if (booked_step == update->ntimestep - 1) dissipated += 0.5 * update->dt * (damper_power + p);
+  else dissipated += update->dt * p;    // no power booked at the step before
+  damper_power = p;
+  booked_step = update->ntimestep;
 }
 
 BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owner, int s) const
@@ -161,7 +216,7 @@ BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owne
    with kn and the normal damper, never pulls, carries no shear
 ------------------------------------------------------------------------- */
 
-double BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal)
+void BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal, bool count)
 {
   const FaceKinematics &fk = b.f;
   double G = b.c.kn * fk.g;
@@ -174,7 +229,7 @@ double BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, i
   }
   G = std::min(G, 0.0);
   apply_loads(face_loads(fk, G), i, j, nlocal, 0.5 * b.c.kn * fk.g * fk.g);
-  return 0.5 * ((i < nlocal) + (j < nlocal)) * (G - b.c.kn * fk.g) * rate;
+  if (count && damping[type] > 0.0) add_damper_loads(face_loads(fk, G - b.c.kn * fk.g), i, j, nlocal);
 }
 
 BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondResponse &r,
@@ -509,6 +564,8 @@ void BondBrittle::init_style()
     modify->add_fix(fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
     ifix = modify->find_fix(FixBrittleRotation::FIX_ID);
   }
+  if (modify->find_fix(FixBrittleDissipation::FIX_ID) < 0)
+    modify->add_fix(fmt::format("{} all BRITTLE/DISSIPATION", FixBrittleDissipation::FIX_ID));
   // after the user's fixes (and the rotation fix), so its setup runs last
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
     modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
@@ -542,6 +599,8 @@ void BondBrittle::write_restart(FILE *fp)
   fwrite(&thickness[1], sizeof(double), n - 1, fp);
   fwrite(&damping[1], sizeof(double), n - 1, fp);
   fwrite(&dissipated, sizeof(double), 1, fp);
+  const double power[2] = {damper_power, (double) booked_step};    // the trapezoid's last point
+  fwrite(power, sizeof(double), 2, fp);
 }
 
 void BondBrittle::read_restart(FILE *fp)
@@ -556,6 +615,12 @@ void BondBrittle::read_restart(FILE *fp)
     utils::sfread(FLERR, &damping[1], sizeof(double), n, fp, nullptr, error);
     utils::sfread(FLERR, &dissipated, sizeof(double), 1, fp, nullptr, error);
   }
+  double power[2] = {0.0, -1.0};
+  if (restart_format == RESTART_FORMAT && comm->me == 0)
+    utils::sfread(FLERR, power, sizeof(double), 2, fp, nullptr, error);
+  MPI_Bcast(power, 2, MPI_DOUBLE, 0, world);
+  damper_power = power[0];
+  booked_step = (bigint) power[1];
   MPI_Bcast(&dissipated, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&youngs[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&poisson[1], n, MPI_DOUBLE, 0, world);
@@ -583,7 +648,7 @@ void BondBrittle::read_restart_settings(FILE *fp)
   int have[3] = {0, 0, overstep_error};
   if (comm->me == 0) {
     utils::sfread(FLERR, have, sizeof(int), 1, fp, nullptr, error);
-    if (have[0] == RESTART_FORMAT) {
+    if (have[0] == RESTART_FORMAT || have[0] == -2) {
       utils::sfread(FLERR, have + 1, sizeof(int), 2, fp, nullptr, error);
       utils::sfread(FLERR, &guard, sizeof(double), 1, fp, nullptr, error);
     } else if (have[0] > 0) {
@@ -592,7 +657,8 @@ void BondBrittle::read_restart_settings(FILE *fp)
   }
   MPI_Bcast(have, 3, MPI_INT, 0, world);
   MPI_Bcast(&guard, 1, MPI_DOUBLE, 0, world);
-  if (have[0] != RESTART_FORMAT && have[0] <= 0)
+  restart_format = have[0] > 0 ? -1 : have[0];
+  if (have[0] != RESTART_FORMAT && have[0] != -2 && have[0] <= 0)
     error->all(FLERR, "Bond brittle: the restart file holds settings of format {}, which this "
                       "version does not know (it writes {}): a newer BRITTLE-DEM wrote it",
                -have[0], -RESTART_FORMAT);

@@ -114,8 +114,13 @@ class BondBrittle : public Bond {
   void report_timestep();
   // energy the dampers have dissipated, counted from the first run after
   // a compute asked for it (compute brittle/energy); the same on all ranks
+  // (the trapezoid rule of their power at the full steps, booked by fix
+  // BRITTLE/DISSIPATION: start_dissipation at a run's setup,
+  // book_dissipation at the end of each step; on every rank)
   void request_energy_accounting() { accounting = 1; }
   double dissipated_energy() const { return dissipated; }
+  void start_dissipation();
+  void book_dissipation();
 
   // thickness of a bond of this type and reference length: h, or l0 if unset
   double bond_thickness(int type, double l0) const
@@ -146,9 +151,16 @@ class BondBrittle : public Bond {
   double max_length;           // longest reference length, for comm estimates
   double guard;                // safety fraction of the critical step; 0: no warning
   int overstep_error;          // 1: a step above the critical one stops the run (critical error)
-  static constexpr int RESTART_FORMAT = -2;    // of write_restart_settings; the first had none
+  static constexpr int RESTART_FORMAT = -3;    // of write_restart_settings; the first had none
+  int restart_format;          // the format of the restart file read (-2: no damper power)
   int accounting;              // 1: accumulate the dampers' work
   double dissipated;           // damping work on all bonds, accumulated
+  double damper_power;         // the dampers' power at the full step booked_step
+  bigint booked_step;          // -1: none yet
+  // per owned atom, fx fy tz of the dampers in the last force computation
+  std::vector<double> damper_loads;
+  void add_damper_loads(const BrittleDEM::ContactLoads &L, int i, int j, int nlocal);
+  double full_step_damper_power();
   BrittleState state;
 
   int sampling;
@@ -168,8 +180,8 @@ class BondBrittle : public Bond {
   {
     return 2.0 * damping[type] * std::sqrt(mi * mj / (mi + mj) * kn);
   }
-  // the loads of a closed face contact; returns the dampers' power
-  double apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal);
+  // the loads of a closed face contact (count: keep the dampers' loads)
+  void apply_face_contact(const BondResponse &b, int type, int i, int j, int nlocal, bool count);
   bool present_direction(int k, int m, double &ex, double &ey, double &l) const;
   void derive_type_constants(int t);
 };

@@ -135,6 +135,18 @@ inline double rupture_release(double N, double T, double dn, double dt)
   return 0.5 * T * dt + (dn > 0.0 ? 0.5 * N * dn : 0.0);
 }
 
+// Power of a bond's elastic forces N and T (as in contact_loads) on one of
+// its disks, k, moving at (vx, vy) with spin w: e = (ex, ey) the unit vector
+// from k to the other disk, l the bond's length and l0 its reference length.
+// The same expression serves both ends (seen from the other end e and T's
+// tangent turn round, T does not); the two ends' powers add up to
+// -(N dn_dot + T dt_dot) of contact_rates.
+inline double end_power(double ex, double ey, double l, double l0, double N, double T, double vx,
+                        double vy, double w)
+{
+  return N * (ex * vx + ey * vy) + T * l0 / l * (ex * vy - ey * vx) + 0.5 * T * l0 * w;
+}
+
 }    // namespace BrittleDEM
 
 #endif

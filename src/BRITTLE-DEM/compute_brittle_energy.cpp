@@ -50,6 +50,9 @@ void ComputeBrittleEnergy::compute_vector()
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "Compute brittle/energy: energy was not tallied on needed timestep");
 
+  // a fix that asks at the end of a step, before fix BRITTLE/DISSIPATION booked it
+  if (update->whichflag == 1 && !update->setupflag) bond->book_dissipation();
+
   double **v = atom->v, **omega = atom->omega;
   const double *rmass = atom->rmass, *radius = atom->radius;
   double mine[3] = {bond->energy, 0.0, 0.0}, all[3];

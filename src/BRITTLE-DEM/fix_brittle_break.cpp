@@ -6,10 +6,12 @@
 
 #include "atom.h"
 #include "bond_brittle.h"
+#include "brittle_contact_law.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_lattice_factor.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
+#include "brittle_timestep.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -425,7 +427,8 @@ void FixBrittleBreak::check(bool allow_break)
   MPI_Allreduce(counts, all, 2, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&counts[2], &all[2], 1, MPI_DOUBLE, MPI_MAX, world);
 
-  const std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
+  std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
+  book_half_step(breaks);
   apply(breaks);
   const double nbreak = (double) breaks.size();
   stats[0] = all[0] - nbreak;
@@ -527,6 +530,49 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
               update->ntimestep, r.a, r.b, r.xm, r.ym, r.K, r.ratio, r.disk, r.other);
   }
   if (record && !breaks.empty()) fflush(record);
+}
+
+/* ----------------------------------------------------------------------
+   a bond broken at the end of step n still acts in the half kick that
+   starts step n + 1 (velocity Verlet kicks with the forces of step n): its
+   elastic forces stop at t_n + dt/2, not at t_n. It releases the energy it
+   holds then, U(t_n) + dt/2 dU/dt = U(t_n) - dt/2 (P_a + P_b), with P the
+   power of its elastic forces on its disks at the full-step velocities
+   (first order in the half step: the rest is O(dt^2) per rupture, like the
+   integrator's own error). The owner of each end adds that end's power,
+   each in its own entry, so the sum is exact on any decomposition.
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
+{
+  if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
+  double **v = atom->v, **omega = atom->omega;
+  const tagint *tag = atom->tag;
+  const double half_dt = 0.5 * update->dt;
+  std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
+  for (size_t q = 0; q < breaks.size(); q++)
+    for (int end = 0; end < 2; end++) {
+      const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
+      const int k = atom->map(me);
+      if (k < 0 || k >= atom->nlocal) continue;
+      const BondBrittle::DiskBond *bonds;
+      const int n = bond->sampled_bonds(k, bonds);
+      const int s = state.find(k, other);
+      for (int m = 0; m < n && s >= 0; m++) {
+        const BondBrittle::DiskBond &d = bonds[m];
+        if (tag[d.partner] != other || d.broken) continue;
+        const double l0 = state.l0(k, s);
+        // the forces the rupture removes: a broken bond keeps its normal contact in compression
+        const double N = d.dn > 0.0 ? d.N : 0.0;
+        const double l = l0 + d.dn, s2 = d.T * l0 / l, torque = 0.5 * d.T * l0;
+        const double inertia = disc_inertia(atom->rmass[k], atom->radius[k]);
+        mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]) +
+            0.5 * half_dt * half_dt * ((N * N + s2 * s2) / atom->rmass[k] + torque * torque / inertia);
+      }
+    }
+  MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (size_t q = 0; q < breaks.size(); q++)
+    breaks[q].released -= all[2 * q] + all[2 * q + 1];
 }
 
 /* ---------------------------------------------------------------------- */

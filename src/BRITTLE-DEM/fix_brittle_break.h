@@ -99,6 +99,7 @@ class FixBrittleBreak : public Fix {
   void check(bool allow_break);
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
+  void book_half_step(std::vector<Rupture> &breaks);
   void open_record();
   void count_slots(int k, double *counts);
   bool broken_now(int k, tagint partner) const;
