@@ -308,6 +308,7 @@ brittle_gtest(test_bookkeeping)
 add_test(NAME bookkeeping COMMAND test_bookkeeping)
 
 brittle_gtest(test_energy_account)
+target_compile_definitions(test_energy_account PRIVATE BRITTLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME energy_account COMMAND test_energy_account)
 
 # --- stability suite: ctest -L stability

@@ -4,6 +4,9 @@
 // kinetic energy of a disc.
 #include "lammps_session.h"
 
+#include "input.h"
+#include "lammps.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,4 +109,63 @@ TEST(EnergyAccount, SpinningDiscHasDiscKineticEnergy)
   const double I = 0.5 * 1.0 * 0.25;    // m r^2 / 2
   EXPECT_NEAR(s.equal_variable("rot"), 0.5 * I * 9.0, 1e-14);
   EXPECT_NEAR(s.equal_variable("trans"), 0.5 * (0.25 + 0.0625), 1e-14);
+}
+
+// Through fracture: the tension panel (examples/tension-panel, L/d 11) pulled
+// until it breaks through, at 0.3, 0.15 and 0.075 of the critical step. The
+// balance error (account - initial) / boundary work must fall as dt^2: a
+// broken bond's force still acts in the half kick after its rupture, and the
+// dampers' kicks are at the full-step velocities (booked otherwise, the error
+// is first order: -4.6e-3, -2.8e-3, -1.3e-3 damped). The order is the least
+// squares slope of log|error| on log dt over the three steps.
+namespace {
+struct PanelBalance {
+  double balance, ruptures, through;
+};
+
+PanelBalance panel_balance(double factor, double damp)
+{
+  LammpsSession s;
+  s.cmd("variable Ld index 11\nvariable transits index 10\nvariable scene index mt\n"
+        "variable dtfactor index " + num(factor) + "\nvariable damp index " + num(damp));
+  s.lmp->input->file(BRITTLE_SOURCE_DIR "/examples/tension-panel/in.panel");
+  s.cmd("variable broke equal f_break[2]-${nprecut}");
+  return {s.equal_variable("balance"), s.equal_variable("broke"), s.equal_variable("through")};
+}
+
+double fitted_order(const double *dt, const double *err, int n)
+{
+  double mx = 0.0, my = 0.0;
+  for (int k = 0; k < n; k++) {
+    mx += std::log(dt[k]) / n;
+    my += std::log(std::fabs(err[k])) / n;
+  }
+  double sxy = 0.0, sxx = 0.0;
+  for (int k = 0; k < n; k++) {
+    sxy += (std::log(dt[k]) - mx) * (std::log(std::fabs(err[k])) - my);
+    sxx += (std::log(dt[k]) - mx) * (std::log(dt[k]) - mx);
+  }
+  return sxy / sxx;
+}
+}    // namespace
+
+TEST(EnergyAccount, BalanceThroughRuptureIsSecondOrderInTheTimeStep)
+{
+  const double factors[3] = {0.3, 0.15, 0.075};
+  for (double damp : {0.05, 0.0}) {
+    double err[3];
+    for (int k = 0; k < 3; k++) {
+      const PanelBalance b = panel_balance(factors[k], damp);
+      err[k] = b.balance;
+      std::printf("damp %g, dt = %g of the critical step: %.0f ruptures, broken through %g, balance "
+                  "error %.3e of the boundary work\n",
+                  damp, factors[k], b.ruptures, b.through, b.balance);
+      EXPECT_EQ(b.through, 1.0);
+      EXPECT_GT(b.ruptures, 10.0);
+    }
+    const double p = fitted_order(factors, err, 3);
+    std::printf("damp %g: fitted order %.2f\n", damp, p);
+    EXPECT_NEAR(p, 2.0, 0.3) << "damp " << damp;
+    EXPECT_LT(std::fabs(err[0]), 2e-3) << "damp " << damp;    // the decks' step, 0.3
+  }
 }

@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -536,11 +537,14 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
    a bond broken at the end of step n still acts in the half kick that
    starts step n + 1 (velocity Verlet kicks with the forces of step n): its
    elastic forces stop at t_n + dt/2, not at t_n. It releases the energy it
-   holds then, U(t_n) + dt/2 dU/dt = U(t_n) - dt/2 (P_a + P_b), with P the
-   power of its elastic forces on its disks at the full-step velocities
-   (first order in the half step: the rest is O(dt^2) per rupture, like the
-   integrator's own error). The owner of each end adds that end's power,
-   each in its own entry, so the sum is exact on any decomposition.
+   holds at t_n minus the kinetic energy that last half kick gives its
+   disks, dt/2 (F . v + tau w) + (dt/2)^2 (|F|^2 / m + tau^2 / I) / 2 per
+   disk, F and tau the elastic loads of the disk's broken bonds together
+   (a disk that loses several bonds in one check gets one kick) and v, w its
+   full-step velocity and spin. The rest is O(dt^2) per rupture, like the
+   integrator's own error. The owner of each disk books it, in an entry of
+   its own (the linear part on each bond's end, the square on the disk's
+   first), so the sums are the same on any decomposition.
 ------------------------------------------------------------------------- */
 
 void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
@@ -550,6 +554,12 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
   const tagint *tag = atom->tag;
   const double half_dt = 0.5 * update->dt;
   std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
+  struct Kick {
+    int k, entry;
+    double fx, fy, torque;
+  };
+  std::vector<Kick> kicks;    // per owned disk of the broken bonds, in the list's order
+  std::unordered_map<int, size_t> kick_of;
   for (size_t q = 0; q < breaks.size(); q++)
     for (int end = 0; end < 2; end++) {
       const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
@@ -561,15 +571,27 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
       for (int m = 0; m < n && s >= 0; m++) {
         const BondBrittle::DiskBond &d = bonds[m];
         if (tag[d.partner] != other || d.broken) continue;
-        const double l0 = state.l0(k, s);
-        // the forces the rupture removes: a broken bond keeps its normal contact in compression
+        const double l0 = state.l0(k, s), l = l0 + d.dn;
+        // the loads the rupture removes: a broken bond keeps its normal contact in compression
         const double N = d.dn > 0.0 ? d.N : 0.0;
-        const double l = l0 + d.dn, s2 = d.T * l0 / l, torque = 0.5 * d.T * l0;
-        const double inertia = disc_inertia(atom->rmass[k], atom->radius[k]);
-        mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]) +
-            0.5 * half_dt * half_dt * ((N * N + s2 * s2) / atom->rmass[k] + torque * torque / inertia);
+        mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]);
+        const ContactLoads L = contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
+        const auto found = kick_of.emplace(k, kicks.size());
+        if (found.second) kicks.push_back({k, (int) (2 * q + end), L.fx, L.fy, L.torque});
+        else {
+          Kick &c = kicks[found.first->second];
+          c.fx += L.fx;
+          c.fy += L.fy;
+          c.torque += L.torque;
+        }
+        break;
       }
     }
+  for (const Kick &c : kicks) {
+    const double m = atom->rmass[c.k], inertia = disc_inertia(m, atom->radius[c.k]);
+    mine[c.entry] += 0.5 * half_dt * half_dt *
+        ((c.fx * c.fx + c.fy * c.fy) / m + c.torque * c.torque / inertia);
+  }
   MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
   for (size_t q = 0; q < breaks.size(); q++)
     breaks[q].released -= all[2 * q] + all[2 * q + 1];

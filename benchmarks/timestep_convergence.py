@@ -1,0 +1,278 @@
+#!/usr/bin/python3
+"""Time-step convergence of dynamic fracture (issue 18): the energy balance
+through rupture, the rupture count, the peak, the crack speed and the branch
+positions against the time step, on the hole plate (examples/hole/in.hole,
+SI, granite) and a dynamic tension panel (examples/tension-panel/in.panel).
+
+  /usr/bin/python3 benchmarks/timestep_convergence.py run              # the hole at d = 2 mm and the panel
+  /usr/bin/python3 benchmarks/timestep_convergence.py run --d 1e-3 --factors 0.3 0.15
+  /usr/bin/python3 benchmarks/timestep_convergence.py report           # results/timestep/section.md
+
+The hole runs the example deck as shipped, with its `brittle/timestep 0.3`
+line set to each fraction F of the critical step and a few lines added
+before its run (compute brittle/energy, the first rupture's load) and after
+it (one line of results). `--perturb` repeats a step with the disks
+displaced at random by 1e-9 d before the bonds take their reference state:
+the spread this gives is the pattern's sensitivity to a perturbation far
+below anything the time step changes. One line per run in
+results/timestep/runs.jsonl; the report (REPORT.md "Time-step convergence",
+through benchmarks/report.py) is written from those lines.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LMP = os.path.join(ROOT, "build", "lmp_brittle")
+OUT = os.path.join(ROOT, "benchmarks", "results", "timestep")
+RUNS = os.path.join(OUT, "runs.jsonl")
+
+HOLE_BEFORE_RUN = """compute E all brittle/energy
+variable before equal v_sigma*(f_break[2]<1)
+fix peak_first all brittle/peak 20 v_before
+thermo_style custom step time v_sigma f_peak[2] f_break[2] f_break[4] f_kmax c_E c_E[6]
+run 0 post no
+variable E0 equal $(c_E)
+"""
+HOLE_AFTER_RUN = """run 0 post no
+print "dtconv: steps $(step) dt $(dt:%.10g) ruptures $(f_break[2]) peak $(f_peak[2]:%.10g) first $(f_peak_first[2]:%.10g) work $(c_E[6]:%.10g) balance $((c_E-v_E0)/c_E[6]:%.6e) damped $(c_E[4]:%.6g) released $(c_E[5]:%.6g)"
+"""
+
+
+def hole_deck(factor, perturb_seed, d):
+    """examples/hole/in.hole with its time step set and the measuring lines added"""
+    with open(os.path.join(ROOT, "examples", "hole", "in.hole")) as f:
+        text = f.read()
+    assert "brittle/timestep 0.3\n" in text and "\nrun 1000000" in text
+    text = text.replace("brittle/timestep 0.3\n", f"brittle/timestep {factor!r}\n")
+    if perturb_seed:
+        # before the first run: the bonds take the displaced lattice as their reference
+        text = text.replace("region top block", f"displace_atoms all random {1e-9 * d!r} {1e-9 * d!r} 0 "
+                            f"{perturb_seed} units box\nregion top block", 1)
+    text = text.replace("\nrun 1000000", "\n" + HOLE_BEFORE_RUN + "run 1000000") + "\n" + HOLE_AFTER_RUN
+    return text
+
+
+def read_ruptures(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            p = line.split()
+            rows.append((int(p[0]), int(p[1]), int(p[2]), float(p[3]), float(p[4])))
+    return rows
+
+
+def crack_measures(rows, dt, d, r_hole, r_edge):
+    """crack speed: the farthest rupture from the centre against time, fitted
+    between r_hole + 3 d and r_edge - 3 d; branch: per side, |x| of the first
+    rupture beyond r_hole + 2 d that lies more than 3 d off the equator"""
+    rmax, pts = 0.0, []
+    for step, _, _, x, y in sorted(rows):
+        r = math.hypot(x, y)
+        if r > rmax:
+            rmax = r
+            if r_hole + 3 * d <= r <= r_edge - 3 * d:
+                pts.append((step * dt, r))
+    speed = None
+    if len(pts) >= 3:
+        n = len(pts)
+        mt = sum(t for t, _ in pts) / n
+        mr = sum(r for _, r in pts) / n
+        stt = sum((t - mt) ** 2 for t, _ in pts)
+        speed = sum((t - mt) * (r - mr) for t, r in pts) / stt if stt > 0 else None
+    branch = {}
+    for side, sign in (("right", 1.0), ("left", -1.0)):
+        for step, _, _, x, y in sorted(rows):
+            if sign * x > 0 and math.hypot(x, y) > r_hole + 2 * d and abs(y) > 3 * d:
+                branch[side] = abs(x)
+                break
+    return speed, branch
+
+
+def run_hole(factor, d, seed):
+    with tempfile.TemporaryDirectory() as tmp:
+        run_dir = os.path.join(tmp, "a", "b")    # ../../potentials is the repository's
+        os.makedirs(run_dir)
+        os.symlink(os.path.join(ROOT, "potentials"), os.path.join(tmp, "potentials"))
+        deck = os.path.join(run_dir, "in.dtconv")
+        with open(deck, "w") as f:
+            f.write(hole_deck(factor, seed, d))
+        cmd = [LMP, "-log", "none", "-in", deck, "-var", "d", repr(d)]
+        t0 = time.time()
+        out = subprocess.run(cmd, cwd=run_dir, capture_output=True, text=True)
+        wall = time.time() - t0
+        m = re.search(r"dtconv: (.*)", out.stdout)
+        if out.returncode != 0 or not m:
+            sys.stderr.write(out.stdout[-3000:] + out.stderr[-2000:])
+            raise RuntimeError(f"hole run failed: {' '.join(cmd)}")
+        vals = m.group(1).split()
+        res = {vals[i]: float(vals[i + 1]) for i in range(0, len(vals), 2)}
+        rows = read_ruptures(os.path.join(run_dir, "ruptures.txt"))
+    speed, branch = crack_measures(rows, res["dt"], d, 0.005, 0.06)
+    return dict(scene="hole", d=d, factor=factor, seed=seed, steps=int(res["steps"]), dt=res["dt"],
+                ruptures=int(res["ruptures"]), peak=res["peak"], first=res["first"], work=res["work"],
+                balance=res["balance"], damped=res["damped"], released=res["released"],
+                speed=speed, branch_right=branch.get("right"), branch_left=branch.get("left"),
+                bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
+                command=" ".join(cmd) + f"  (examples/hole/in.hole with brittle/timestep {factor}"
+                + (f", displaced by 1e-9 d, seed {seed}" if seed else "") + ")")
+
+
+def run_panel(factor, Ld, seed):
+    with tempfile.TemporaryDirectory() as tmp:
+        rup = os.path.join(tmp, "ruptures.txt")
+        res_file = os.path.join(tmp, "result.json")
+        cmd = [LMP, "-log", "none", "-in", os.path.join(ROOT, "examples", "tension-panel", "in.panel"),
+               "-var", "Ld", str(Ld), "-var", "dtfactor", repr(factor), "-var", "stop", "separation",
+               "-var", "ruptures", rup, "-var", "result", res_file]
+        t0 = time.time()
+        out = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
+        wall = time.time() - t0
+        if out.returncode != 0 or not os.path.exists(res_file):
+            sys.stderr.write(out.stdout[-3000:] + out.stderr[-2000:])
+            raise RuntimeError(f"panel run failed: {' '.join(cmd)}")
+        with open(res_file) as f:
+            res = json.loads(f.readline())
+        rows = read_ruptures(rup)
+    steps = [r[0] for r in rows]
+    return dict(scene="panel", Ld=Ld, factor=factor, seed=seed, steps=res["steps"],
+                ruptures=len(rows), peak=res["value"], first=res["value_first"],
+                balance=res["energy_balance"], through=res["through"],
+                duration_steps=(max(steps) - min(steps)) if steps else None,
+                bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
+                command=" ".join(cmd))
+
+
+def store(rec):
+    os.makedirs(OUT, exist_ok=True)
+    with open(RUNS, "a") as f:
+        f.write(json.dumps(rec) + "\n")
+    print(f"{rec['scene']} F {rec['factor']} seed {rec['seed']}: {rec['ruptures']} ruptures, peak "
+          f"{rec['peak']:.6g}, balance {rec['balance']:+.3e}, {rec['wall_s']} s", flush=True)
+
+
+def load():
+    if not os.path.exists(RUNS):
+        return []
+    with open(RUNS) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def cmd_run(args):
+    for factor in args.factors:
+        for seed in [0] + list(range(1, args.perturb + 1)):
+            if "hole" in args.scenes:
+                store(run_hole(factor, args.d, seed))
+            if "panel" in args.scenes and seed == 0:
+                store(run_panel(factor, args.Ld, seed))
+    return 0
+
+
+def order(xs, ys):
+    """least-squares slope of log|y| against log x"""
+    pts = [(math.log(x), math.log(abs(y))) for x, y in zip(xs, ys) if y]
+    n = len(pts)
+    if n < 2:
+        return None
+    mx = sum(p for p, _ in pts) / n
+    my = sum(q for _, q in pts) / n
+    return sum((p - mx) * (q - my) for p, q in pts) / sum((p - mx) ** 2 for p, _ in pts)
+
+
+def overlap(a, b):
+    """the share of broken bonds two runs have in common (Jaccard index)"""
+    sa, sb = {tuple(x) for x in a}, {tuple(x) for x in b}
+    return len(sa & sb) / max(1, len(sa | sb))
+
+
+def fmt(v, spec):
+    return "-" if v is None else format(v, spec)
+
+
+def cmd_report(args):
+    runs = load()
+    L = ["", "## Time-step convergence of dynamic fracture", "",
+         "Generated by `/usr/bin/python3 benchmarks/timestep_convergence.py report` from "
+         "`benchmarks/results/timestep/runs.jsonl` (`... run` measures). F is the time step as a "
+         "fraction of the critical one (`brittle/timestep F`; the decks use 0.3). *balance*: "
+         "(compute brittle/energy's scalar - its initial value) / boundary work at the end of the "
+         "run; *shared*: the fraction of broken bonds the run has in common with the run at the "
+         "smallest F (Jaccard index of the two sets); *speed*: the farthest rupture from the "
+         "centre against time, fitted between R + 3d and the edge - 3d; *branch*: |x| of the first "
+         "rupture on each side more than 3 d off the equator. *seed*: 0 the deck as shipped; "
+         "k > 0 the disks displaced at random by 1e-9 d before the bonds take their reference.", ""]
+    for scene in ("hole", "panel"):
+        rs = [r for r in runs if r["scene"] == scene]
+        if not rs:
+            continue
+        groups = sorted({(r.get("d"), r.get("Ld")) for r in rs}, key=str)
+        for g in groups:
+            grp = [r for r in rs if (r.get("d"), r.get("Ld")) == g]
+            base = [r for r in grp if r["seed"] == 0]
+            if not base:
+                continue
+            ref = min(base, key=lambda r: r["factor"])
+            title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm" if scene == "hole"
+                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, stop separation")
+            L += [f"### {title}", "",
+                  "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
+                  "branch right | branch left | wall s |", "|" + "---|" * 12]
+            for r in sorted(grp, key=lambda r: (-r["factor"], r["seed"])):
+                unit = 1e6 if scene == "hole" else 1.0
+                br = (lambda v: fmt(None if v is None else v * 1e3, ".1f"))    # noqa: E731
+                L.append(f"| {r['factor']:g} | {r['seed']} | {r['steps']} | {r['ruptures']} | "
+                         f"{r['peak'] / unit:.4f} | {r['first'] / unit:.4f} | {r['balance']:+.2e} | "
+                         f"{overlap(r['bonds'], ref['bonds']):.2f} | {fmt(r.get('speed'), '.0f')} | "
+                         f"{br(r.get('branch_right'))} | {br(r.get('branch_left'))} | {r['wall_s']:.0f} |")
+            L.append("")
+            if scene == "hole":
+                L += ["(peak, first rupture: Sigma in MPa; speed in m/s; branch in mm)", ""]
+            fs = [r["factor"] for r in sorted(base, key=lambda r: r["factor"])]
+            bs = [r["balance"] for r in sorted(base, key=lambda r: r["factor"])]
+            p = order(fs, bs)
+            if p is not None:
+                L += [f"Energy balance order (least squares of log|balance| on log F, seed 0): "
+                      f"{p:.2f}.", ""]
+            byf = {r["factor"]: r for r in base}
+            if 0.3 in byf and 0.15 in byf:
+                a, b = byf[0.3]["ruptures"], byf[0.15]["ruptures"]
+                L += [f"Rupture count at F = 0.3 against 0.15: {a} / {b} ({100 * (a / b - 1):+.1f}%).", ""]
+            for f0 in sorted({r["factor"] for r in grp}):
+                seeds = [r["ruptures"] for r in grp if r["factor"] == f0]
+                if len(seeds) > 1:
+                    m = sum(seeds) / len(seeds)
+                    sd = math.sqrt(sum((s - m) ** 2 for s in seeds) / (len(seeds) - 1))
+                    L += [f"F = {f0:g}, {len(seeds)} runs (seed 0 and displaced lattices): ruptures "
+                          f"{min(seeds)}-{max(seeds)}, mean {m:.0f}, standard deviation {sd:.0f} "
+                          f"({100 * sd / m:.1f}%).", ""]
+    os.makedirs(OUT, exist_ok=True)
+    with open(os.path.join(OUT, "section.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+    print("\n".join(L))
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="what", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--factors", type=float, nargs="+", default=[0.3, 0.2, 0.15, 0.1, 0.075, 0.05])
+    r.add_argument("--d", type=float, default=2e-3, help="hole: disk diameter in m (deck default 1e-3)")
+    r.add_argument("--Ld", type=int, default=22, help="panel: L/d")
+    r.add_argument("--perturb", type=int, default=0, help="hole: runs with displaced lattices per step")
+    r.add_argument("--scenes", nargs="+", default=["hole", "panel"])
+    sub.add_parser("report")
+    args = ap.parse_args()
+    return cmd_run(args) if args.what == "run" else cmd_report(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
