@@ -430,6 +430,10 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
     if os.path.exists(orientation):    # benchmarks/orientation.py report writes it
         with open(orientation) as f:
             L += f.read().rstrip("\n").split("\n")
+    timestep = os.path.join(ROOT, "benchmarks", "results", "timestep", "section.md")
+    if os.path.exists(timestep):    # benchmarks/timestep_convergence.py report writes it
+        with open(timestep) as f:
+            L += f.read().rstrip("\n").split("\n")
     L += ["", "Raw runs, with the command line of each: "
           f"[`{os.path.relpath(results, ROOT)}/runs.jsonl`]({rel(os.path.join(results, 'runs.jsonl'))}).", ""]
     with open(out, "w") as f:

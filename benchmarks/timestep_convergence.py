@@ -5,13 +5,14 @@ positions against the time step, on the hole plate (examples/hole/in.hole,
 SI, granite) and a dynamic tension panel (examples/tension-panel/in.panel).
 
   /usr/bin/python3 benchmarks/timestep_convergence.py run              # the hole at d = 2 mm and the panel
-  /usr/bin/python3 benchmarks/timestep_convergence.py run --d 1e-3 --factors 0.3 0.15
+  /usr/bin/python3 benchmarks/timestep_convergence.py run --scenes hole --factors 0.3 0.15 --seeds 1 2 3
+  /usr/bin/python3 benchmarks/timestep_convergence.py run --scenes hole --d 1e-3 --factors 0.3 0.15
   /usr/bin/python3 benchmarks/timestep_convergence.py report           # results/timestep/section.md
 
 The hole runs the example deck as shipped, with its `brittle/timestep 0.3`
 line set to each fraction F of the critical step and a few lines added
 before its run (compute brittle/energy, the first rupture's load) and after
-it (one line of results). `--perturb` repeats a step with the disks
+it (one line of results). `--seeds 1 2` repeats a step with the disks
 displaced at random by 1e-9 d before the bonds take their reference state:
 the spread this gives is the pattern's sensitivity to a perturbation far
 below anything the time step changes. One line per run in
@@ -70,6 +71,15 @@ def read_ruptures(path):
     return rows
 
 
+def per_check(rows):
+    """the share of ruptures that broke in a check with other ruptures, and the most in one check"""
+    count = {}
+    for step, *_ in rows:
+        count[step] = count.get(step, 0) + 1
+    shared = sum(n for n in count.values() if n > 1)
+    return shared / max(1, len(rows)), max(count.values(), default=0)
+
+
 def crack_measures(rows, dt, d, r_hole, r_edge):
     """crack speed: the farthest rupture from the centre against time, fitted
     between r_hole + 3 d and r_edge - 3 d; branch: per side, |x| of the first
@@ -121,17 +131,19 @@ def run_hole(factor, d, seed):
                 ruptures=int(res["ruptures"]), peak=res["peak"], first=res["first"], work=res["work"],
                 balance=res["balance"], damped=res["damped"], released=res["released"],
                 speed=speed, branch_right=branch.get("right"), branch_left=branch.get("left"),
+                shared_check=per_check(rows)[0], max_per_check=per_check(rows)[1],
                 bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
                 command=" ".join(cmd) + f"  (examples/hole/in.hole with brittle/timestep {factor}"
                 + (f", displaced by 1e-9 d, seed {seed}" if seed else "") + ")")
 
 
-def run_panel(factor, Ld, seed):
+def run_panel(factor, Ld, seed, transits):
     with tempfile.TemporaryDirectory() as tmp:
         rup = os.path.join(tmp, "ruptures.txt")
         res_file = os.path.join(tmp, "result.json")
         cmd = [LMP, "-log", "none", "-in", os.path.join(ROOT, "examples", "tension-panel", "in.panel"),
-               "-var", "Ld", str(Ld), "-var", "dtfactor", repr(factor), "-var", "stop", "separation",
+               "-var", "Ld", str(Ld), "-var", "transits", str(transits), "-var", "dtfactor", repr(factor),
+               "-var", "stop", "separation",
                "-var", "ruptures", rup, "-var", "result", res_file]
         t0 = time.time()
         out = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
@@ -143,10 +155,11 @@ def run_panel(factor, Ld, seed):
             res = json.loads(f.readline())
         rows = read_ruptures(rup)
     steps = [r[0] for r in rows]
-    return dict(scene="panel", Ld=Ld, factor=factor, seed=seed, steps=res["steps"],
+    return dict(scene="panel", Ld=Ld, transits=transits, factor=factor, seed=seed, steps=res["steps"],
                 ruptures=len(rows), peak=res["value"], first=res["value_first"],
                 balance=res["energy_balance"], through=res["through"],
                 duration_steps=(max(steps) - min(steps)) if steps else None,
+                shared_check=per_check(rows)[0], max_per_check=per_check(rows)[1],
                 bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
                 command=" ".join(cmd))
 
@@ -168,11 +181,11 @@ def load():
 
 def cmd_run(args):
     for factor in args.factors:
-        for seed in [0] + list(range(1, args.perturb + 1)):
+        for seed in args.seeds:
             if "hole" in args.scenes:
                 store(run_hole(factor, args.d, seed))
             if "panel" in args.scenes and seed == 0:
-                store(run_panel(factor, args.Ld, seed))
+                store(run_panel(factor, args.Ld, seed, args.transits))
     return 0
 
 
@@ -191,6 +204,42 @@ def overlap(a, b):
     """the share of broken bonds two runs have in common (Jaccard index)"""
     sa, sb = {tuple(x) for x in a}, {tuple(x) for x in b}
     return len(sa & sb) / max(1, len(sa | sb))
+
+
+READING = [
+    "### Reading", "",
+    "**Energy.** The balance error through fracture is second order in the time step on both "
+    "scenes (the fitted orders above). It was first order (-1.83%, -1.13%, -0.51% of the work on "
+    "the 1 mm hole plate at F = 0.3, 0.15, 0.075, issue 18) for two reasons, both about which half "
+    "step a quantity belongs to under velocity Verlet: a bond broken at the end of step n still "
+    "acts in the half kick that starts step n + 1, so counting the energy it held at step n as "
+    "released misses dt/2 times its power per rupture; and the dampers' work was booked as "
+    "F_d(n) . v(n - 1/2) dt, while their kicks take F_d(n) . v(n) dt, with the full-step velocity, "
+    "an error of dt/2 times the dampers' power. compute brittle/energy's doc page has the "
+    "bookings that replace them. What remains is O(dt^2) per rupture; it is larger on the hole "
+    "plate than on the panel because the plate breaks hundreds of bonds in a lattice ringing at "
+    "its highest frequencies, and it does not shrink when the ringing decays afterwards (the "
+    "2 mm plate continued 20000 steps past its stop, quiet and unbroken: -0.537% -> -0.561% at "
+    "F = 0.3), so it is booked, not the reported energy of the vibration.", "",
+    "**Pattern.** The peak and the first rupture's load converge (within 0.1% over F = 0.05-0.3); "
+    "the rupture count, the branches and the crack speed do not converge pointwise down to F = "
+    "0.05. The count jumps by several per cent between neighbouring steps, with no trend below F "
+    "= 0.2, and the broken-bond sets share only about half their bonds with the F = 0.05 run. It "
+    "is not round-off amplified by an unstable crack: the 2 mm plate displaced at random by 1e-9 d "
+    "(and once by 1e-6 d) before the bonds take their reference repeats its rupture sequence "
+    "exactly at each of F = 0.3, 0.15, 0.075. The dependence is the time grid itself: fix "
+    "brittle/break checks at the end of each step (`every` 1 already) and a bond breaks at the "
+    "first step end after its K_tt crosses K_IC, up to one step late, and its force goes at once "
+    "(after the half kick). Each rupture's time is thus first order in dt, and at a branching "
+    "point which of two competing bonds reaches K_IC first, and whether the unloading wave of the "
+    "first reaches the second before it crosses, flips with those sub-step delays: the count is "
+    "a piecewise-constant function of dt whose jumps do not shrink with dt. The rupture count is "
+    "therefore not converged by any affordable step, and the issue's acceptance (within 2% "
+    "between F = 0.3 and 0.15) is missed. What would converge it is the physics of a finite "
+    "rupture: the crossing time interpolated within the step and the bond's force released over "
+    "a fixed time (a fraction of d / c), so that dt resolves the release; not implemented here. "
+    "The decks keep F = 0.3 for loads (peak, first rupture), which are converged; rupture counts "
+    "and branch positions from a dynamic run should be quoted with their spread over F.", ""]
 
 
 def fmt(v, spec):
@@ -221,7 +270,7 @@ def cmd_report(args):
                 continue
             ref = min(base, key=lambda r: r["factor"])
             title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm" if scene == "hole"
-                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, stop separation")
+                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, 10 transits, stop separation")
             L += [f"### {title}", "",
                   "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
                   "branch right | branch left | wall s |", "|" + "---|" * 12]
@@ -235,6 +284,10 @@ def cmd_report(args):
             L.append("")
             if scene == "hole":
                 L += ["(peak, first rupture: Sigma in MPa; speed in m/s; branch in mm)", ""]
+            if any("shared_check" in r for r in base):
+                L += ["Ruptures in checks that broke more than one bond: " + ", ".join(
+                    f"F {r['factor']:g}: {100 * r['shared_check']:.0f}% (at most {r['max_per_check']})"
+                    for r in sorted(base, key=lambda r: -r["factor"]) if "shared_check" in r) + ".", ""]
             fs = [r["factor"] for r in sorted(base, key=lambda r: r["factor"])]
             bs = [r["balance"] for r in sorted(base, key=lambda r: r["factor"])]
             p = order(fs, bs)
@@ -242,6 +295,14 @@ def cmd_report(args):
                 L += [f"Energy balance order (least squares of log|balance| on log F, seed 0): "
                       f"{p:.2f}.", ""]
             byf = {r["factor"]: r for r in base}
+            small = [r["ruptures"] for r in base if r["factor"] <= 0.2]
+            if len(small) > 2:
+                m = sum(small) / len(small)
+                sd = math.sqrt(sum((x - m) ** 2 for x in small) / (len(small) - 1))
+                L += [f"Rupture count at F <= 0.2 ({len(small)} steps): {min(small)}-{max(small)}, mean "
+                      f"{m:.0f}, standard deviation {sd:.0f} ({100 * sd / m:.1f}%), with no trend in F; "
+                      f"peak {min(r['peak'] for r in base) / (1e6 if scene == 'hole' else 1):.4f}-"
+                      f"{max(r['peak'] for r in base) / (1e6 if scene == 'hole' else 1):.4f} over every F.", ""]
             if 0.3 in byf and 0.15 in byf:
                 a, b = byf[0.3]["ruptures"], byf[0.15]["ruptures"]
                 L += [f"Rupture count at F = 0.3 against 0.15: {a} / {b} ({100 * (a / b - 1):+.1f}%).", ""]
@@ -253,6 +314,7 @@ def cmd_report(args):
                     L += [f"F = {f0:g}, {len(seeds)} runs (seed 0 and displaced lattices): ruptures "
                           f"{min(seeds)}-{max(seeds)}, mean {m:.0f}, standard deviation {sd:.0f} "
                           f"({100 * sd / m:.1f}%).", ""]
+    L += READING
     os.makedirs(OUT, exist_ok=True)
     with open(os.path.join(OUT, "section.md"), "w") as f:
         f.write("\n".join(L) + "\n")
@@ -267,7 +329,9 @@ def main():
     r.add_argument("--factors", type=float, nargs="+", default=[0.3, 0.2, 0.15, 0.1, 0.075, 0.05])
     r.add_argument("--d", type=float, default=2e-3, help="hole: disk diameter in m (deck default 1e-3)")
     r.add_argument("--Ld", type=int, default=22, help="panel: L/d")
-    r.add_argument("--perturb", type=int, default=0, help="hole: runs with displaced lattices per step")
+    r.add_argument("--transits", type=float, default=10, help="panel: loading time to the LEFM peak in wave transits")
+    r.add_argument("--seeds", type=int, nargs="+", default=[0],
+                   help="hole: 0 the deck as shipped, k > 0 the lattice displaced by 1e-9 d (seed k)")
     r.add_argument("--scenes", nargs="+", default=["hole", "panel"])
     sub.add_parser("report")
     args = ap.parse_args()
