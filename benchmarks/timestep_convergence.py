@@ -270,7 +270,7 @@ def cmd_report(args):
                 continue
             ref = min(base, key=lambda r: r["factor"])
             title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm" if scene == "hole"
-                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, 10 transits, stop separation")
+                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, {base[0].get('transits', 40):g} transits, stop separation")
             L += [f"### {title}", "",
                   "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
                   "branch right | branch left | wall s |", "|" + "---|" * 12]
