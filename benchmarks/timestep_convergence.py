@@ -221,9 +221,12 @@ READING = [
     "its highest frequencies, and it does not shrink when the ringing decays afterwards (the "
     "2 mm plate continued 20000 steps past its stop, quiet and unbroken: -0.537% -> -0.561% at "
     "F = 0.3), so it is booked, not the reported energy of the vibration.", "",
-    "**Pattern.** The peak and the first rupture's load converge (within 0.1% over F = 0.05-0.3); "
-    "the rupture count, the branches and the crack speed do not converge pointwise down to F = "
-    "0.05. The count jumps by several per cent between neighbouring steps, with no trend below F "
+    "**Pattern.** On the hole plate the peak and the first rupture's load converge (within 0.1% "
+    "over F = 0.05-0.3); the rupture count, the branches and the crack speed do not converge "
+    "pointwise down to F = 0.05. (On the panel, loaded faster, 10 transits, the single straight "
+    "crack breaks the same 32 bonds at every F, but its peak moves by +1.0% from F = 0.3 to 0.15 "
+    "and +0.5% to 0.075: first order, the rupture times' delay of up to a step while the load "
+    "still rises.) The count jumps by several per cent between neighbouring steps, with no trend below F "
     "= 0.2, and the broken-bond sets share only about half their bonds with the F = 0.05 run. It "
     "is not round-off amplified by an unstable crack: the 2 mm plate displaced at random by 1e-9 d "
     "(and once by 1e-6 d) before the bonds take their reference repeats its rupture sequence "
@@ -262,15 +265,16 @@ def cmd_report(args):
         rs = [r for r in runs if r["scene"] == scene]
         if not rs:
             continue
-        groups = sorted({(r.get("d"), r.get("Ld")) for r in rs}, key=str)
+        key = lambda r: (r.get("d"), r.get("Ld"), r.get("transits", 40 if scene == "panel" else None))    # noqa: E731
+        groups = sorted({key(r) for r in rs}, key=str)
         for g in groups:
-            grp = [r for r in rs if (r.get("d"), r.get("Ld")) == g]
+            grp = [r for r in rs if key(r) == g]
             base = [r for r in grp if r["seed"] == 0]
             if not base:
                 continue
             ref = min(base, key=lambda r: r["factor"])
             title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm" if scene == "hole"
-                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, {base[0].get('transits', 40):g} transits, stop separation")
+                     else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, {g[2]:g} transits, stop separation")
             L += [f"### {title}", "",
                   "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
                   "branch right | branch left | wall s |", "|" + "---|" * 12]
