@@ -46,15 +46,17 @@ print "dtconv: steps $(step) dt $(dt:%.10g) ruptures $(f_break[2]) peak $(f_peak
 """
 
 
-def hole_deck(factor, perturb_seed, d):
-    """examples/hole/in.hole with its time step set and the measuring lines added"""
+def hole_deck(factor, perturb_seed, d, every=1, amplitude=1e-9):
+    """examples/hole/in.hole with its time step (and the check interval) set and the measuring
+    lines added"""
     with open(os.path.join(ROOT, "examples", "hole", "in.hole")) as f:
         text = f.read()
-    assert "brittle/timestep 0.3\n" in text and "\nrun 1000000" in text
+    assert "brittle/timestep 0.3\n" in text and "\nrun 1000000" in text and " brittle/break 1 kic" in text
     text = text.replace("brittle/timestep 0.3\n", f"brittle/timestep {factor!r}\n")
+    text = text.replace(" brittle/break 1 kic", f" brittle/break {every} kic")
     if perturb_seed:
         # before the first run: the bonds take the displaced lattice as their reference
-        text = text.replace("region top block", f"displace_atoms all random {1e-9 * d!r} {1e-9 * d!r} 0 "
+        text = text.replace("region top block", f"displace_atoms all random {amplitude * d!r} {amplitude * d!r} 0 "
                             f"{perturb_seed} units box\nregion top block", 1)
     text = text.replace("\nrun 1000000", "\n" + HOLE_BEFORE_RUN + "run 1000000") + "\n" + HOLE_AFTER_RUN
     return text
@@ -107,14 +109,14 @@ def crack_measures(rows, dt, d, r_hole, r_edge):
     return speed, branch
 
 
-def run_hole(factor, d, seed):
+def run_hole(factor, d, seed, every=1, amplitude=1e-9):
     with tempfile.TemporaryDirectory() as tmp:
         run_dir = os.path.join(tmp, "a", "b")    # ../../potentials is the repository's
         os.makedirs(run_dir)
         os.symlink(os.path.join(ROOT, "potentials"), os.path.join(tmp, "potentials"))
         deck = os.path.join(run_dir, "in.dtconv")
         with open(deck, "w") as f:
-            f.write(hole_deck(factor, seed, d))
+            f.write(hole_deck(factor, seed, d, every, amplitude))
         cmd = [LMP, "-log", "none", "-in", deck, "-var", "d", repr(d)]
         t0 = time.time()
         out = subprocess.run(cmd, cwd=run_dir, capture_output=True, text=True)
@@ -127,14 +129,16 @@ def run_hole(factor, d, seed):
         res = {vals[i]: float(vals[i + 1]) for i in range(0, len(vals), 2)}
         rows = read_ruptures(os.path.join(run_dir, "ruptures.txt"))
     speed, branch = crack_measures(rows, res["dt"], d, 0.005, 0.06)
-    return dict(scene="hole", d=d, factor=factor, seed=seed, steps=int(res["steps"]), dt=res["dt"],
+    return dict(scene="hole", d=d, factor=factor, every=every, seed=seed,
+                amplitude=amplitude if seed else 0.0, steps=int(res["steps"]), dt=res["dt"],
                 ruptures=int(res["ruptures"]), peak=res["peak"], first=res["first"], work=res["work"],
                 balance=res["balance"], damped=res["damped"], released=res["released"],
                 speed=speed, branch_right=branch.get("right"), branch_left=branch.get("left"),
                 shared_check=per_check(rows)[0], max_per_check=per_check(rows)[1],
                 bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
                 command=" ".join(cmd) + f"  (examples/hole/in.hole with brittle/timestep {factor}"
-                + (f", displaced by 1e-9 d, seed {seed}" if seed else "") + ")")
+                + (f", displaced by {amplitude:g} d, seed {seed}" if seed else "")
+                + (f", fix brittle/break every {every}" if every != 1 else "") + ")")
 
 
 def run_panel(factor, Ld, seed, transits):
@@ -183,7 +187,7 @@ def cmd_run(args):
     for factor in args.factors:
         for seed in args.seeds:
             if "hole" in args.scenes:
-                store(run_hole(factor, args.d, seed))
+                store(run_hole(factor, args.d, seed, args.every, args.amplitude))
             if "panel" in args.scenes and seed == 0:
                 store(run_panel(factor, args.Ld, seed, args.transits))
     return 0
@@ -223,26 +227,37 @@ READING = [
     "F = 0.3), so it is booked, not the reported energy of the vibration.", "",
     "**Pattern.** On the hole plate the peak and the first rupture's load converge (within 0.1% "
     "over F = 0.05-0.3); the rupture count, the branches and the crack speed do not converge "
-    "pointwise down to F = 0.05. (On the panel, loaded faster, 10 transits, the single straight "
-    "crack breaks the same 32 bonds at every F, but its peak moves by +1.0% from F = 0.3 to 0.15 "
-    "and +0.5% to 0.075: first order, the rupture times' delay of up to a step while the load "
-    "still rises.) The count jumps by several per cent between neighbouring steps, with no trend below F "
-    "= 0.2, and the broken-bond sets share only about half their bonds with the F = 0.05 run. It "
-    "is not round-off amplified by an unstable crack: the 2 mm plate displaced at random by 1e-9 d "
-    "(and once by 1e-6 d) before the bonds take their reference repeats its rupture sequence "
-    "exactly at each of F = 0.3, 0.15, 0.075. The dependence is the time grid itself: fix "
-    "brittle/break checks at the end of each step (`every` 1 already) and a bond breaks at the "
-    "first step end after its K_tt crosses K_IC, up to one step late, and its force goes at once "
-    "(after the half kick). Each rupture's time is thus first order in dt, and at a branching "
-    "point which of two competing bonds reaches K_IC first, and whether the unloading wave of the "
-    "first reaches the second before it crosses, flips with those sub-step delays: the count is "
-    "a piecewise-constant function of dt whose jumps do not shrink with dt. The rupture count is "
-    "therefore not converged by any affordable step, and the issue's acceptance (within 2% "
-    "between F = 0.3 and 0.15) is missed. What would converge it is the physics of a finite "
-    "rupture: the crossing time interpolated within the step and the bond's force released over "
-    "a fixed time (a fraction of d / c), so that dt resolves the release; not implemented here. "
-    "The decks keep F = 0.3 for loads (peak, first rupture), which are converged; rupture counts "
-    "and branch positions from a dynamic run should be quoted with their spread over F.", ""]
+    "pointwise. (On the panel, loaded faster, 10 transits, the single straight crack breaks the "
+    "same 32 bonds at every F, but its peak moves by +1.0% from F = 0.3 to 0.15 and +0.5% to "
+    "0.075: first order, each rupture's delay of up to a step while the load still rises.)", "",
+    "What the count depends on, 2 mm plate: (1) the discrete order of the ruptures. A run is "
+    "deterministic and robust to tiny changes (lattices displaced by 1e-9 d, and once 1e-6 d, "
+    "repeat the deck's rupture sequence exactly at F = 0.3, 0.15, 0.075), but anything that moves "
+    "the ruptures on the time grid changes it by several per cent: a lattice displaced by 1e-3 d "
+    "(seeds 11-13), fix brittle/break's `every` (every 2 at F = 0.15, every 2 and 4 at F = "
+    "0.075: check intervals of 0.3 and 0.15 of the critical step; the tables with `every`), or "
+    "the step itself. fix brittle/break checks at the end of each step and a bond breaks at the "
+    "first check after its K_tt crosses K_IC, up to one interval late, and its force goes at once "
+    "(after a half kick); at a branching point which of two competing bonds reaches K_IC first, "
+    "and whether the unloading wave of the first reaches the second before it crosses, flips with "
+    "these sub-step delays. Each flip changes a branch; the spread this gives is about 2-4% of the "
+    "count per realisation (the 1e-3 d ensembles), so no single run is within 2% of a limit, "
+    "whatever the step. (2) A bias at F = 0.3: the F = 0.3 ensemble breaks about 10% more bonds "
+    "than the F = 0.15 one (means above; 4 standard errors apart), while the F <= 0.2 runs of the "
+    "deck show no trend; with 1 mm disks the deck's count is +3.4% at F = 0.3 against 0.15. The "
+    "issue's acceptance (the count within 2% between the default step and half of it) is "
+    "therefore missed: by the bias at F = 0.3 and, at any step, by the realisation spread. What "
+    "would remove the grid's part is the physics of a finite rupture (the crossing time "
+    "interpolated within the step and the bond's force released over a fixed time, a fraction of "
+    "d / c, that the step resolves); not implemented here. The decks keep F = 0.3, which converges "
+    "the loads (peak, first rupture); for rupture counts and branch positions use F <= 0.15 and "
+    "quote the mean and spread over a few lattices displaced by 1e-3 d (`run --seeds 11 12 13 "
+    "--amplitude 1e-3`).", ""]
+
+
+def amplitude_of(r):
+    """the displacement of a perturbed run, in d (the first runs were all 1e-9 d)"""
+    return r.get("amplitude", 1e-9) if r["seed"] else 0.0
 
 
 def fmt(v, spec):
@@ -265,7 +280,8 @@ def cmd_report(args):
         rs = [r for r in runs if r["scene"] == scene]
         if not rs:
             continue
-        key = lambda r: (r.get("d"), r.get("Ld"), r.get("transits", 40 if scene == "panel" else None))    # noqa: E731
+        key = lambda r: (r.get("d"), r.get("Ld"), r.get("transits", 40 if scene == "panel" else None),    # noqa: E731
+                         r.get("every", 1))
         groups = sorted({key(r) for r in rs}, key=str)
         for g in groups:
             grp = [r for r in rs if key(r) == g]
@@ -273,7 +289,8 @@ def cmd_report(args):
             if not base:
                 continue
             ref = min(base, key=lambda r: r["factor"])
-            title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm" if scene == "hole"
+            title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm"
+                     + (f", fix brittle/break every {g[3]} steps" if g[3] != 1 else "") if scene == "hole"
                      else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, {g[2]:g} transits, stop separation")
             L += [f"### {title}", "",
                   "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
@@ -281,7 +298,9 @@ def cmd_report(args):
             for r in sorted(grp, key=lambda r: (-r["factor"], r["seed"])):
                 unit = 1e6 if scene == "hole" else 1.0
                 br = (lambda v: fmt(None if v is None else v * 1e3, ".1f"))    # noqa: E731
-                L.append(f"| {r['factor']:g} | {r['seed']} | {r['steps']} | {r['ruptures']} | "
+                amp = amplitude_of(r)
+                seed = f"{r['seed']}" + (f" ({amp:g} d)" if amp else "")
+                L.append(f"| {r['factor']:g} | {seed} | {r['steps']} | {r['ruptures']} | "
                          f"{r['peak'] / unit:.4f} | {r['first'] / unit:.4f} | {r['balance']:+.2e} | "
                          f"{overlap(r['bonds'], ref['bonds']):.2f} | {fmt(r.get('speed'), '.0f')} | "
                          f"{br(r.get('branch_right'))} | {br(r.get('branch_left'))} | {r['wall_s']:.0f} |")
@@ -311,13 +330,15 @@ def cmd_report(args):
                 a, b = byf[0.3]["ruptures"], byf[0.15]["ruptures"]
                 L += [f"Rupture count at F = 0.3 against 0.15: {a} / {b} ({100 * (a / b - 1):+.1f}%).", ""]
             for f0 in sorted({r["factor"] for r in grp}):
-                seeds = [r["ruptures"] for r in grp if r["factor"] == f0]
-                if len(seeds) > 1:
-                    m = sum(seeds) / len(seeds)
-                    sd = math.sqrt(sum((s - m) ** 2 for s in seeds) / (len(seeds) - 1))
-                    L += [f"F = {f0:g}, {len(seeds)} runs (seed 0 and displaced lattices): ruptures "
-                          f"{min(seeds)}-{max(seeds)}, mean {m:.0f}, standard deviation {sd:.0f} "
-                          f"({100 * sd / m:.1f}%).", ""]
+                for amp in sorted({amplitude_of(r) for r in grp if r["seed"]}):
+                    seeds = [r["ruptures"] for r in grp
+                             if r["factor"] == f0 and (r["seed"] == 0 or amplitude_of(r) == amp)]
+                    if len(seeds) > 1:
+                        m = sum(seeds) / len(seeds)
+                        sd = math.sqrt(sum((s - m) ** 2 for s in seeds) / (len(seeds) - 1))
+                        L += [f"F = {f0:g}, {len(seeds)} runs (the deck and lattices displaced by {amp:g} d): "
+                              f"ruptures {min(seeds)}-{max(seeds)}, mean {m:.0f}, standard deviation "
+                              f"{sd:.0f} ({100 * sd / m:.1f}%).", ""]
     L += READING
     os.makedirs(OUT, exist_ok=True)
     with open(os.path.join(OUT, "section.md"), "w") as f:
@@ -333,6 +354,8 @@ def main():
     r.add_argument("--factors", type=float, nargs="+", default=[0.3, 0.2, 0.15, 0.1, 0.075, 0.05])
     r.add_argument("--d", type=float, default=2e-3, help="hole: disk diameter in m (deck default 1e-3)")
     r.add_argument("--Ld", type=int, default=22, help="panel: L/d")
+    r.add_argument("--amplitude", type=float, default=1e-9, help="hole: the displacement of seeds > 0, in d")
+    r.add_argument("--every", type=int, default=1, help="hole: fix brittle/break's check interval N (deck: 1)")
     r.add_argument("--transits", type=float, default=10, help="panel: loading time to the LEFM peak in wave transits")
     r.add_argument("--seeds", type=int, nargs="+", default=[0],
                    help="hole: 0 the deck as shipped, k > 0 the lattice displaced by 1e-9 d (seed k)")
