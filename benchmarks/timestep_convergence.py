@@ -34,6 +34,10 @@ LMP = os.path.join(ROOT, "build", "lmp_brittle")
 OUT = os.path.join(ROOT, "benchmarks", "results", "timestep")
 RUNS = os.path.join(OUT, "runs.jsonl")
 
+# the energy account the balance is of: "modified" (compute brittle/energy's scalar with its
+# 7th term, the integrator's); runs without the key were made with the 6 terms alone and an
+# earlier rupture booking, and their balance is not shown
+ACCOUNT = "modified"
 HOLE_BEFORE_RUN = """compute E all brittle/energy
 variable before equal v_sigma*(f_break[2]<1)
 fix peak_first all brittle/peak 20 v_before
@@ -129,7 +133,7 @@ def run_hole(factor, d, seed, every=1, amplitude=1e-9):
         res = {vals[i]: float(vals[i + 1]) for i in range(0, len(vals), 2)}
         rows = read_ruptures(os.path.join(run_dir, "ruptures.txt"))
     speed, branch = crack_measures(rows, res["dt"], d, 0.005, 0.06)
-    return dict(scene="hole", d=d, factor=factor, every=every, seed=seed,
+    return dict(scene="hole", d=d, factor=factor, every=every, seed=seed, account=ACCOUNT,
                 amplitude=amplitude if seed else 0.0, steps=int(res["steps"]), dt=res["dt"],
                 ruptures=int(res["ruptures"]), peak=res["peak"], first=res["first"], work=res["work"],
                 balance=res["balance"], damped=res["damped"], released=res["released"],
@@ -159,7 +163,8 @@ def run_panel(factor, Ld, seed, transits):
             res = json.loads(f.readline())
         rows = read_ruptures(rup)
     steps = [r[0] for r in rows]
-    return dict(scene="panel", Ld=Ld, transits=transits, factor=factor, seed=seed, steps=res["steps"],
+    return dict(scene="panel", Ld=Ld, transits=transits, factor=factor, seed=seed, account=ACCOUNT,
+                steps=res["steps"],
                 ruptures=len(rows), peak=res["value"], first=res["value_first"],
                 balance=res["energy_balance"], through=res["through"],
                 duration_steps=(max(steps) - min(steps)) if steps else None,
@@ -180,7 +185,13 @@ def load():
     if not os.path.exists(RUNS):
         return []
     with open(RUNS) as f:
-        return [json.loads(line) for line in f if line.strip()]
+        rows = [json.loads(line) for line in f if line.strip()]
+    # a case run again: its last run
+    last = {}
+    for r in rows:
+        last[(r["scene"], r.get("d"), r.get("Ld"), r.get("transits"), r["factor"], r.get("every", 1),
+              r["seed"], amplitude_of(r))] = r
+    return list(last.values())
 
 
 def cmd_run(args):
@@ -301,7 +312,8 @@ def cmd_report(args):
                 amp = amplitude_of(r)
                 seed = f"{r['seed']}" + (f" ({amp:g} d)" if amp else "")
                 L.append(f"| {r['factor']:g} | {seed} | {r['steps']} | {r['ruptures']} | "
-                         f"{r['peak'] / unit:.4f} | {r['first'] / unit:.4f} | {r['balance']:+.2e} | "
+                         f"{r['peak'] / unit:.4f} | {r['first'] / unit:.4f} | "
+                         f"{format(r['balance'], '+.2e') if r.get('account') == ACCOUNT else '-'} | "
                          f"{overlap(r['bonds'], ref['bonds']):.2f} | {fmt(r.get('speed'), '.0f')} | "
                          f"{br(r.get('branch_right'))} | {br(r.get('branch_left'))} | {r['wall_s']:.0f} |")
             L.append("")
@@ -311,8 +323,9 @@ def cmd_report(args):
                 L += ["Ruptures in checks that broke more than one bond: " + ", ".join(
                     f"F {r['factor']:g}: {100 * r['shared_check']:.0f}% (at most {r['max_per_check']})"
                     for r in sorted(base, key=lambda r: -r["factor"]) if "shared_check" in r) + ".", ""]
-            fs = [r["factor"] for r in sorted(base, key=lambda r: r["factor"])]
-            bs = [r["balance"] for r in sorted(base, key=lambda r: r["factor"])]
+            booked = sorted((r for r in base if r.get("account") == ACCOUNT), key=lambda r: r["factor"])
+            fs = [r["factor"] for r in booked]
+            bs = [r["balance"] for r in booked]
             p = order(fs, bs)
             if p is not None:
                 L += [f"Energy balance order (least squares of log|balance| on log F, seed 0): "

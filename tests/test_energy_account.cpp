@@ -112,15 +112,22 @@ TEST(EnergyAccount, SpinningDiscHasDiscKineticEnergy)
 }
 
 // Through fracture: the tension panel (examples/tension-panel, L/d 11) pulled
-// until it breaks through, at 0.3, 0.15 and 0.075 of the critical step. The
-// balance error (account - initial) / boundary work must fall as dt^2: a
-// broken bond's force still acts in the half kick after its rupture, and the
-// dampers' kicks are at the full-step velocities (booked otherwise, the error
-// is first order: -4.6e-3, -2.8e-3, -1.3e-3 damped). The order is the least
-// squares slope of log|error| on log dt over the three steps.
+// until it breaks through, at 0.3, 0.15 and 0.075 of the critical step.
+// Velocity Verlet conserves, for a linear lattice, the modified energy
+// E - dt^2/8 sum |f|^2/m (compute brittle/energy's 7th term is the
+// difference), and a rupture is booked so that it jumps by exactly the
+// energy the bond takes out (its force still acts in the half kick after the
+// check). So: the scalar balance (account - initial) / boundary work is at
+// the level of the contact law's nonlinearity and the dampers, far below
+// the integrator's O(dt^2); the six physical terms alone balance to O(dt^2)
+// (their order, undamped, is the least squares slope of log|error| on log
+// dt). Booked as before this issue both were first order (damped: -4.6e-3,
+// -2.8e-3, -1.3e-3 of the work).
 namespace {
 struct PanelBalance {
-  double balance, ruptures, through;
+  double balance;     // the scalar's
+  double physical;    // terms 1 to 6 only (the initial 7th term is nil: no strain, no load)
+  double ruptures, through;
 };
 
 PanelBalance panel_balance(double factor, double damp)
@@ -129,8 +136,10 @@ PanelBalance panel_balance(double factor, double damp)
   s.cmd("variable Ld index 11\nvariable transits index 10\nvariable scene index mt\n"
         "variable dtfactor index " + num(factor) + "\nvariable damp index " + num(damp));
   s.lmp->input->file(BRITTLE_SOURCE_DIR "/examples/tension-panel/in.panel");
-  s.cmd("variable broke equal f_break[2]-${nprecut}");
-  return {s.equal_variable("balance"), s.equal_variable("broke"), s.equal_variable("through")};
+  s.cmd("variable broke equal f_break[2]-${nprecut}\n"
+        "variable physical equal v_balance-c_E[7]/c_E[6]");
+  return {s.equal_variable("balance"), s.equal_variable("physical"), s.equal_variable("broke"),
+          s.equal_variable("through")};
 }
 
 double fitted_order(const double *dt, const double *err, int n)
@@ -153,19 +162,22 @@ TEST(EnergyAccount, BalanceThroughRuptureIsSecondOrderInTheTimeStep)
 {
   const double factors[3] = {0.3, 0.15, 0.075};
   for (double damp : {0.05, 0.0}) {
-    double err[3];
+    double physical[3];
     for (int k = 0; k < 3; k++) {
       const PanelBalance b = panel_balance(factors[k], damp);
-      err[k] = b.balance;
-      std::printf("damp %g, dt = %g of the critical step: %.0f ruptures, broken through %g, balance "
-                  "error %.3e of the boundary work\n",
-                  damp, factors[k], b.ruptures, b.through, b.balance);
+      physical[k] = b.physical;
+      std::printf("damp %g, dt = %g of the critical step: %.0f ruptures, broken through %g; balance "
+                  "of the account %.3e, of its six terms %.3e, of the boundary work\n",
+                  damp, factors[k], b.ruptures, b.through, b.balance, b.physical);
       EXPECT_EQ(b.through, 1.0);
       EXPECT_GT(b.ruptures, 10.0);
+      EXPECT_LT(std::fabs(b.balance), 1e-5) << "damp " << damp << ", dt factor " << factors[k];
     }
-    const double p = fitted_order(factors, err, 3);
-    std::printf("damp %g: fitted order %.2f\n", damp, p);
-    EXPECT_NEAR(p, 2.0, 0.3) << "damp " << damp;
-    EXPECT_LT(std::fabs(err[0]), 2e-3) << "damp " << damp;    // the decks' step, 0.3
+    EXPECT_LT(std::fabs(physical[0]), 2e-3) << "damp " << damp;    // the decks' step, 0.3
+    if (damp == 0.0) {
+      const double p = fitted_order(factors, physical, 3);
+      std::printf("undamped: fitted order of the six terms' balance %.2f\n", p);
+      EXPECT_NEAR(p, 2.0, 0.3);
+    }
   }
 }

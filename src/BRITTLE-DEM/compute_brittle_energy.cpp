@@ -17,7 +17,7 @@
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int NTERMS = 6;
+constexpr int NTERMS = 7;
 }
 
 ComputeBrittleEnergy::ComputeBrittleEnergy(LAMMPS *lmp, int narg, char **arg) :
@@ -55,12 +55,16 @@ void ComputeBrittleEnergy::compute_vector()
 
   double **v = atom->v, **omega = atom->omega;
   const double *rmass = atom->rmass, *radius = atom->radius;
-  double mine[3] = {bond->energy, 0.0, 0.0}, all[3];
+  double **f = atom->f, **torque = atom->torque;
+  double mine[4] = {bond->energy, 0.0, 0.0, 0.0}, all[4];
   for (int i = 0; i < atom->nlocal; i++) {
+    const double inertia = BrittleDEM::disc_inertia(rmass[i], radius[i]);
     mine[1] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
-    mine[2] += 0.5 * BrittleDEM::disc_inertia(rmass[i], radius[i]) * omega[i][2] * omega[i][2];
+    mine[2] += 0.5 * inertia * omega[i][2] * omega[i][2];
+    mine[3] += (f[i][0] * f[i][0] + f[i][1] * f[i][1]) / rmass[i] +
+        (torque ? torque[i][2] * torque[i][2] / inertia : 0.0);
   }
-  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
 
   double released = 0.0, work = 0.0;
   for (int f = 0; f < modify->nfix; f++) {
@@ -73,12 +77,13 @@ void ComputeBrittleEnergy::compute_vector()
   vector[3] = bond->dissipated_energy();
   vector[4] = released;
   vector[5] = work;
+  vector[6] = -0.125 * update->dt * update->dt * all[3];
 }
 
 double ComputeBrittleEnergy::compute_scalar()
 {
   compute_vector();
   invoked_scalar = update->ntimestep;
-  scalar = vector[0] + vector[1] + vector[2] + vector[3] + vector[4] - vector[5];
+  scalar = vector[0] + vector[1] + vector[2] + vector[3] + vector[4] - vector[5] + vector[6];
   return scalar;
 }

@@ -7,8 +7,11 @@
      4 energy dissipated by the bonds' damping (accumulated)
      5 elastic energy released by ruptures (accumulated, fix brittle/break)
      6 work done by the boundaries (accumulated, fix brittle/boundary)
-   The scalar is 1 + 2 + 3 + 4 + 5 - 6, constant up to the integration
-   error. The group is ignored: every term is of the whole system.
+     7 the integrator's term, -dt^2/8 sum (|f|^2/m + tau^2/I): velocity
+       Verlet conserves 1 + 2 + 3 + 7 exactly for a linear lattice
+   The scalar is 1 + 2 + 3 + 4 + 5 - 6 + 7, constant up to the contact
+   law's nonlinearity and the dampers. The group is ignored: every term is
+   of the whole system.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS

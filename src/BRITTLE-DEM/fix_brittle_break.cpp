@@ -536,13 +536,14 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
 /* ----------------------------------------------------------------------
    a bond broken at the end of step n still acts in the half kick that
    starts step n + 1 (velocity Verlet kicks with the forces of step n): its
-   elastic forces stop at t_n + dt/2, not at t_n. It releases the energy it
-   holds at t_n minus the kinetic energy that last half kick gives its
-   disks, dt/2 (F . v + tau w) + (dt/2)^2 (|F|^2 / m + tau^2 / I) / 2 per
-   disk, F and tau the elastic loads of the disk's broken bonds together
-   (a disk that loses several bonds in one check gets one kick) and v, w its
-   full-step velocity and spin. The rest is O(dt^2) per rupture, like the
-   integrator's own error. The owner of each disk books it, in an entry of
+   elastic forces stop at t_n + dt/2, not at t_n. It releases what the
+   modified energy that velocity Verlet conserves (compute brittle/energy,
+   its 7th term) loses with it: the energy it holds at t_n less
+   dt/2 (F . v + tau w) + (dt/2)^2 (f . F / m + tau_f tau / I) per disk,
+   F and tau the elastic loads of the disk's broken bonds together (a disk
+   that loses several bonds in one check gets one kick), f and tau_f its
+   whole force and torque, v, w its full-step velocity and spin: exact for
+   a linear lattice. The owner of each disk books it, in an entry of
    its own (the linear part on each bond's end, the square on the disk's
    first), so the sums are the same on any decomposition.
 ------------------------------------------------------------------------- */
@@ -587,10 +588,12 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
         break;
       }
     }
+  double **f = atom->f, **torque = atom->torque;
   for (const Kick &c : kicks) {
     const double m = atom->rmass[c.k], inertia = disc_inertia(m, atom->radius[c.k]);
-    mine[c.entry] += 0.5 * half_dt * half_dt *
-        ((c.fx * c.fx + c.fy * c.fy) / m + c.torque * c.torque / inertia);
+    const int k = c.k;
+    mine[c.entry] += half_dt * half_dt *
+        ((f[k][0] * c.fx + f[k][1] * c.fy) / m + (torque ? torque[k][2] * c.torque / inertia : 0.0));
   }
   MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
   for (size_t q = 0; q < breaks.size(); q++)
