@@ -227,9 +227,8 @@ READING = [
     "velocity Verlet conserves exactly for a linear lattice (its 7th term, -dt^2/8 sum "
     "|f|^2/m + tau^2/I, completes the physical terms), with ruptures booked as what that energy "
     "loses with each bond. It is second order in the time step on the hole plate (the fitted "
-    "order above) and below 0.1% of the boundary work at the decks' F = 0.3; on the panel it is "
-    "at the level of the contact law's nonlinearity and the dampers (1e-6 of the work, no "
-    "order to fit). It was first order (-1.83%, -1.13%, -0.51% of the work on the 1 mm hole "
+    "order above) and below 0.1% of the boundary work at the decks' F = 0.3; on the panel, one "
+    "straight crack, it is below 2e-8 of the work (no order to fit). It was first order (-1.83%, -1.13%, -0.51% of the work on the 1 mm hole "
     "plate at F = 0.3, 0.15, 0.075, issue 18) for two reasons, both about which half step a "
     "quantity belongs to under velocity Verlet: a bond broken at the end of step n still acts in "
     "the half kick that starts step n + 1, so counting the energy it held at step n as released "
@@ -332,7 +331,10 @@ def cmd_report(args):
             fs = [r["factor"] for r in booked]
             bs = [r["balance"] for r in booked]
             p = order(fs, bs)
-            if p is not None:
+            if bs and max(abs(b) for b in bs) < 1e-6:
+                L += [f"Energy balance below {max(abs(b) for b in bs):.1e} of the work at every F: "
+                      "round-off and the contact law's nonlinearity, no order to fit.", ""]
+            elif p is not None:
                 L += [f"Energy balance order (least squares of log|balance| on log F, seed 0): "
                       f"{p:.2f}.", ""]
             byf = {r["factor"]: r for r in base}
