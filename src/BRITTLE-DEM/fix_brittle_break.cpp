@@ -6,10 +6,12 @@
 
 #include "atom.h"
 #include "bond_brittle.h"
+#include "brittle_contact_law.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_lattice_factor.h"
 #include "brittle_pair_criterion.h"
 #include "brittle_state.h"
+#include "brittle_timestep.h"
 #include "brittle_tip_track.h"
 #include "comm.h"
 #include "domain.h"
@@ -24,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -459,6 +462,7 @@ void FixBrittleBreak::check(bool allow_break)
 
   std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
   if (tips) book_tip_advances(breaks);
+  book_half_step(breaks);
   apply(breaks);
   const double nbreak = (double) breaks.size();
   stats[0] = all[0] - nbreak;
@@ -638,6 +642,73 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
               update->ntimestep, r.a, r.b, r.xm, r.ym, r.K, r.ratio, r.disk, r.other);
   }
   if (record && !breaks.empty()) fflush(record);
+}
+
+/* ----------------------------------------------------------------------
+   a bond broken at the end of step n still acts in the half kick that
+   starts step n + 1 (velocity Verlet kicks with the forces of step n): its
+   elastic forces stop at t_n + dt/2, not at t_n. It releases what the
+   modified energy that velocity Verlet conserves (compute brittle/energy,
+   its 7th term) loses with it: the energy it holds at t_n less
+   dt/2 (F . v + tau w) + (dt/2)^2 (f . F / m + tau_f tau / I) per disk,
+   F and tau the elastic loads of the disk's broken bonds together (a disk
+   that loses several bonds in one check gets one kick), f and tau_f its
+   whole force and torque, v, w its full-step velocity and spin: exact for
+   a linear lattice. The owner of each disk books it, in an entry of
+   its own (the linear part on each bond's end, the square on the disk's
+   first), so the sums are the same on any decomposition.
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
+{
+  if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
+  double **v = atom->v, **omega = atom->omega;
+  const tagint *tag = atom->tag;
+  const double half_dt = 0.5 * update->dt;
+  std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
+  struct Kick {
+    int k, entry;
+    double fx, fy, torque;
+  };
+  std::vector<Kick> kicks;    // per owned disk of the broken bonds, in the list's order
+  std::unordered_map<int, size_t> kick_of;
+  for (size_t q = 0; q < breaks.size(); q++)
+    for (int end = 0; end < 2; end++) {
+      const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
+      const int k = atom->map(me);
+      if (k < 0 || k >= atom->nlocal) continue;
+      const BondBrittle::DiskBond *bonds;
+      const int n = bond->sampled_bonds(k, bonds);
+      const int s = state.find(k, other);
+      for (int m = 0; m < n && s >= 0; m++) {
+        const BondBrittle::DiskBond &d = bonds[m];
+        if (tag[d.partner] != other || d.broken) continue;
+        const double l0 = state.l0(k, s), l = l0 + d.dn;
+        // the loads the rupture removes: a broken bond keeps its normal contact in compression
+        const double N = d.dn > 0.0 ? d.N : 0.0;
+        mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]);
+        const ContactLoads L = contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
+        const auto found = kick_of.emplace(k, kicks.size());
+        if (found.second) kicks.push_back({k, (int) (2 * q + end), L.fx, L.fy, L.torque});
+        else {
+          Kick &c = kicks[found.first->second];
+          c.fx += L.fx;
+          c.fy += L.fy;
+          c.torque += L.torque;
+        }
+        break;
+      }
+    }
+  double **f = atom->f, **torque = atom->torque;
+  for (const Kick &c : kicks) {
+    const double m = atom->rmass[c.k], inertia = disc_inertia(m, atom->radius[c.k]);
+    const int k = c.k;
+    mine[c.entry] += half_dt * half_dt *
+        ((f[k][0] * c.fx + f[k][1] * c.fy) / m + (torque ? torque[k][2] * c.torque / inertia : 0.0));
+  }
+  MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (size_t q = 0; q < breaks.size(); q++)
+    breaks[q].released -= all[2 * q] + all[2 * q + 1];
 }
 
 /* ---------------------------------------------------------------------- */
