@@ -24,6 +24,7 @@ forces are summed in yet another order: the rupture sequence (step, atoms)
 must be the unsplit run's, and its values are compared digit for digit
 only for a file written and read on 1 rank.
 """
+import math
 import os
 import subprocess
 import sys
@@ -103,7 +104,20 @@ with tempfile.TemporaryDirectory() as d:
                     got_records = records(os.path.join(d, f"{out}.ruptures"))
                     want_records = records(os.path.join(d, f"u{tag}.ruptures"), split)
                     same = got_records == want_records
-                    if via_data and (ranks, readers) != (1, 1):
+                    if track and (ranks, readers) != (1, 1) and not same:
+                        # a tip's K reads u = x - X (x about 10 d, u about 1e-3 d), so the
+                        # continued run's 1e-14 d in positions (forces summed in another
+                        # order) are 1e-11 of K: the 10 printed digits may round apart
+                        # apart: in units of the last of the 10 printed digits
+                        def units(a, b):
+                            x, y = float(a.split()[5]), float(b.split()[5])
+                            return abs(x - y) / 10 ** (math.floor(math.log10(abs(y))) - 9)
+                        worst = max((units(a, b) for a, b in zip(got_records, want_records)), default=0.0)
+                        check(sequence(got_records) == sequence(want_records) and len(want_records) > 0
+                              and worst < 1.01,
+                              f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's "
+                              f"(steps, atoms), K apart by at most {worst:.2f} of its last printed digit")
+                    elif via_data and (ranks, readers) != (1, 1):
                         print(f"         (rupture records digit for digit: {same})")
                         check(sequence(got_records) == sequence(want_records) and len(want_records) > 0,
                               f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's (steps, atoms)")
