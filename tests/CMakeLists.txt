@@ -375,6 +375,15 @@ if(python_found)
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
+# issue 17: the speed-up changed no physics; the panels at L/d 22 against the
+# rupture records and Sigma_max of the code before it (tests/data/panel22)
+if(python_found)
+  foreach(case mt_intact mt_tip dent_tip)
+    add_test(NAME panel_reference_${case}
+      COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_panel_reference.py ${LMP} ${CMAKE_SOURCE_DIR} ${case})
+  endforeach()
+endif()
+
 # the quasi-static reference solver (python/brittle_static.py, benchmarks/static_reference.py)
 if(python_found)
   foreach(part patch panels beam kfield)
