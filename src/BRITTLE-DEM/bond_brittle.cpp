@@ -20,6 +20,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -31,7 +32,7 @@ using namespace BrittleDEM;
 BondBrittle::BondBrittle(LAMMPS *lmp) :
     Bond(lmp), youngs(nullptr), poisson(nullptr), thickness(nullptr), damping(nullptr),
     nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), overstep_error(1), accounting(0), dissipated(0.0), sampling(0),
-    sample_stride(0)
+    sample_stride(0), sample_view_next(0), slot_cache_build(-1), damper_memo{-1, 0.0, 0.0, 0.0, 0.0}
 {
   writedata = 1;
   reinitflag = 0;
@@ -55,87 +56,8 @@ BondBrittle *BondBrittle::of(LAMMPS *lmp)
 
 /* ---------------------------------------------------------------------- */
 
-void BondBrittle::compute(int eflag, int vflag)
-{
-  ev_init(eflag, vflag);
-  state.bind(lmp);
-
-  double **v = atom->v;
-  double **omega = atom->omega;
-  const double *rmass = atom->rmass;
-  const tagint *tag = atom->tag;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  // damping work counts in time steps of a run, not in a setup's force call
-  const bool count_dissipation =
-      accounting && any_damping && !update->setupflag && update->whichflag == 1;
-  double power = 0.0;
-  if (sampling) {
-    sample_stride = std::max(atom->bond_per_atom, 1);
-    if (samples.size() < (size_t) nlocal * sample_stride)
-      samples.resize((size_t) atom->nmax * sample_stride);
-    if (sample_count.size() < (size_t) nlocal) sample_count.resize(atom->nmax);
-    std::fill(sample_count.begin(), sample_count.begin() + nlocal, 0);
-  }
-
-  for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    // one orientation for both copies of a bond: from the smaller tag
-    int i = bondlist[n][0], j = bondlist[n][1];
-    const int s = state_slot(i, j);
-    if (tag[i] > tag[j]) std::swap(i, j);
-    const int owner = bondlist[n][0];
-
-    const BondResponse b = response(type, i, j, owner, s);
-    if (sampling) {
-      if (i < nlocal) keep_sample(i, j, type, b, true);
-      if (j < nlocal) keep_sample(j, i, type, b, false);
-    }
-    if (b.open) continue;    // an open crack carries no load
-    if (b.face) {
-      const double p = apply_face_contact(b, type, i, j, nlocal);
-      if (count_dissipation) power += p;
-      continue;
-    }
-    const ContactKinematics &k = b.k;
-    const ContactStiffness &c = b.c;
-    const double l0 = b.l0;
-    const bool broken = b.broken;
-
-    double N = c.kn * k.dn;
-    double T = broken ? 0.0 : c.kt * k.dt;
-    double ebond = broken ? 0.0 : contact_energy(k, c.kn, c.kt);
-
-    ContactRates r{0.0, 0.0};
-    if (damping[type] > 0.0) {
-      r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
-      // 2 Z sqrt(m* k) in each direction: sqrt(kt) = sqrt(kn) sqrt(kt/kn)
-      const double cn = normal_damper(type, rmass[i], rmass[j], c.kn);
-      N += cn * r.dn_dot;
-      if (!broken) T += cn * tangential_ratio[type] * r.dt_dot;
-    }
-    if (broken) {
-      N = std::min(N, 0.0);    // a closed crack pushes, never pulls
-      ebond = 0.5 * c.kn * k.dn * k.dn;
-    }
-    // the non-elastic part of the forces times the rates: the dampers' power
-    // (a closed crack that the clamp lets go loses its contact energy here)
-    if (count_dissipation && damping[type] > 0.0)
-      power += 0.5 * ((i < nlocal) + (j < nlocal)) *
-          ((N - c.kn * k.dn) * r.dn_dot + (broken ? 0.0 : T - c.kt * k.dt) * r.dt_dot);
-
-    apply_loads(contact_loads(k, l0, N, T), i, j, nlocal, ebond);
-  }
-  if (count_dissipation) {
-    double all = 0.0;
-    MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-    dissipated += all * update->dt;
-  }
-}
-
-BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owner, int s) const
+// the bond's state and kinematics (response(), inlined here)
+inline BondBrittle::BondResponse BondBrittle::respond(int type, int i, int j, int owner, int s) const
 {
   double **x = atom->x;
   BondResponse b;
@@ -154,6 +76,117 @@ BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owne
     b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
   }
   return b;
+}
+
+// the loads of one bond on its owned ends, and their energy and virial (apply_loads())
+inline void BondBrittle::load(const ContactLoads &L, int i, int j, int nlocal, double ebond)
+{
+  double **f = atom->f, **torque = atom->torque, **x = atom->x;
+  if (i < nlocal) {
+    f[i][0] += L.fx;
+    f[i][1] += L.fy;
+    torque[i][2] += L.torque;
+  }
+  if (j < nlocal) {
+    f[j][0] -= L.fx;
+    f[j][1] -= L.fy;
+    torque[j][2] += L.torque;
+  }
+  if (evflag) tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
+}
+
+void BondBrittle::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  state.bind(lmp);
+
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const double *rmass = atom->rmass;
+  const tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  // damping work counts in time steps of a run, not in a setup's force call
+  const bool count_dissipation =
+      accounting && any_damping && !update->setupflag && update->whichflag == 1;
+  double power = 0.0;
+  const bool sample_now = sampling && sample_this_step();
+  if (sample_now) {
+    sample_stride = std::max(atom->bond_per_atom, 1);
+    if (sample_entries.size() < (size_t) nlocal * sample_stride)
+      sample_entries.resize((size_t) atom->nmax * sample_stride);
+    if (sample_count.size() < (size_t) nlocal) sample_count.resize(atom->nmax);
+    std::fill(sample_count.begin(), sample_count.begin() + nlocal, 0);
+    if (bond_samples.size() < (size_t) nbondlist) bond_samples.resize((size_t) nbondlist + nbondlist / 8);
+  }
+  // the bond list changes only when the neighbor lists are built
+  if (slot_cache_build != neighbor->ncalls || slot_cache.size() < (size_t) nbondlist) {
+    slot_cache.assign((size_t) nbondlist + nbondlist / 8, -1);
+    slot_cache_build = neighbor->ncalls;
+  }
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    // one orientation for both copies of a bond: from the smaller tag
+    int i = bondlist[n][0], j = bondlist[n][1];
+    int s = slot_cache[n];
+    if (s < 0 || state.partner(i, s) != tag[j]) s = slot_cache[n] = state_slot(i, j);
+    if (tag[i] > tag[j]) std::swap(i, j);
+    const int owner = bondlist[n][0];
+
+    const BondResponse b = respond(type, i, j, owner, s);
+    if (sample_now) keep_sample(n, i, j, nlocal, type, b);
+    if (b.open) continue;    // an open crack carries no load
+    if (b.face) {
+      const double p = apply_face_contact(b, type, i, j, nlocal);
+      if (count_dissipation) power += p;
+      continue;
+    }
+    const ContactKinematics &k = b.k;
+    const ContactStiffness &c = b.c;
+    const double l0 = b.l0;
+    const bool broken = b.broken;
+
+    double N = c.kn * k.dn;
+    double T = broken ? 0.0 : c.kt * k.dt;
+    double ebond = broken || !evflag ? 0.0 : contact_energy(k, c.kn, c.kt);
+
+    ContactRates r{0.0, 0.0};
+    if (damping[type] > 0.0) {
+      r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
+      // 2 Z sqrt(m* k) in each direction: sqrt(kt) = sqrt(kn) sqrt(kt/kn);
+      // the same masses and kn give the same damper (a lattice of equal disks)
+      DamperMemo &m = damper_memo;
+      if (type != m.type || rmass[i] != m.mi || rmass[j] != m.mj || c.kn != m.kn)
+        m = {type, rmass[i], rmass[j], c.kn, normal_damper(type, rmass[i], rmass[j], c.kn)};
+      const double cn = m.cn;
+      N += cn * r.dn_dot;
+      if (!broken) T += cn * tangential_ratio[type] * r.dt_dot;
+    }
+    if (broken) {
+      N = std::min(N, 0.0);    // a closed crack pushes, never pulls
+      ebond = 0.5 * c.kn * k.dn * k.dn;
+    }
+    // the non-elastic part of the forces times the rates: the dampers' power
+    // (a closed crack that the clamp lets go loses its contact energy here)
+    if (count_dissipation && damping[type] > 0.0)
+      power += 0.5 * ((i < nlocal) + (j < nlocal)) *
+          ((N - c.kn * k.dn) * r.dn_dot + (broken ? 0.0 : T - c.kt * k.dt) * r.dt_dot);
+
+    load(contact_loads(k, l0, N, T), i, j, nlocal, ebond);
+  }
+  if (count_dissipation) {
+    double all = 0.0;
+    MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    dissipated += all * update->dt;
+  }
+}
+
+BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owner, int s) const
+{
+  return respond(type, i, j, owner, s);
 }
 
 /* ----------------------------------------------------------------------
@@ -177,34 +210,79 @@ double BondBrittle::apply_face_contact(const BondResponse &b, int type, int i, i
   return 0.5 * ((i < nlocal) + (j < nlocal)) * (G - b.c.kn * fk.g) * rate;
 }
 
-BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondResponse &r,
-                                              bool k_first) const
+/* ----------------------------------------------------------------------
+   the samples of the criterion (fix brittle/break): each bond once, as its
+   first atom sees it; seen_in() turns it round for the second
+------------------------------------------------------------------------- */
+
+void BondBrittle::request_samples(int every)
 {
-  DiskBond d;
-  d.partner = partner;
-  d.type = type;
-  d.ex = k_first ? r.k.ex : -r.k.ex;
-  d.ey = k_first ? r.k.ey : -r.k.ey;
-  // the opposite direction, wrapped as wrap_angle() would (exact: Sterbenz)
-  d.angle = k_first ? r.k.angle : (r.k.angle > 0.0 ? r.k.angle + PI - 2.0 * PI : r.k.angle + PI);
-  // elastic forces, the same seen from either end; a broken bond carries
-  // at most its compressive contact force
+  sampling = 1;
+  every = std::max(every, 1);
+  if (std::find(sample_every.begin(), sample_every.end(), every) == sample_every.end())
+    sample_every.push_back(every);
+}
+
+// every force computation but the time steps of a run (setup, run 0,
+// minimization, a command's own), and the steps of the intervals asked for
+bool BondBrittle::sample_this_step() const
+{
+  if (update->setupflag || update->whichflag != 1) return true;
+  for (const int every : sample_every)
+    if (update->ntimestep % every == 0) return true;
+  return false;
+}
+
+namespace {
+// a bond's record from its response (the elastic forces, the same seen
+// from either end; a broken bond carries at most its compressive contact force)
+template <class Record, class Response>
+void fill_record(Record &d, int type, const Response &r, double h)
+{
+  d.ex = r.k.ex;
+  d.ey = r.k.ey;
+  d.angle = r.k.angle;
   d.N = r.open ? 0.0
       : r.face ? r.c.kn * r.f.g * (r.f.nx * r.k.ex + r.f.ny * r.k.ey)    // its part along e
                : r.c.kn * r.k.dn;
   d.T = r.broken ? 0.0 : r.c.kt * r.k.dt;
   d.dn = r.k.dn;
   d.dt = r.k.dt;
-  d.h = bond_thickness(type, r.l0);
+  d.h = h;
+  d.type = type;
   d.broken = r.broken;
-  return d;
+}
+}    // namespace
+
+BondBrittle::DiskBond BondBrittle::seen_from(int partner, int type, const BondResponse &r,
+                                              bool k_first) const
+{
+  SampledBond b;
+  fill_record(b, type, r, bond_thickness(type, r.l0));
+  b.first = b.second = partner;
+  return seen_in(b, k_first);
 }
 
-void BondBrittle::keep_sample(int k, int partner, int type, const BondResponse &r, bool k_first)
+void BondBrittle::keep_sample(int n, int i, int j, int nlocal, int type, const BondResponse &r)
 {
-  int &n = sample_count[k];
-  if (n < sample_stride)
-    samples[(size_t) k * sample_stride + n++] = seen_from(partner, type, r, k_first);
+  SampledBond &b = bond_samples[n];
+  fill_record(b, type, r, bond_thickness(type, r.l0));
+  b.first = i;
+  b.second = j;
+  const size_t stride = sample_stride;
+  if (i < nlocal && sample_count[i] < sample_stride)
+    sample_entries[i * stride + sample_count[i]++] = 2 * n;
+  if (j < nlocal && sample_count[j] < sample_stride)
+    sample_entries[j * stride + sample_count[j]++] = 2 * n + 1;
+}
+
+int BondBrittle::sampled_bonds(int k, const DiskBond *&out) const
+{
+  std::vector<DiskBond> &view = sample_view[sample_view_next];
+  sample_view_next = (sample_view_next + 1) % 4;
+  if (view.size() < (size_t) sample_stride) view.resize(sample_stride);
+  out = view.data();
+  return sampled_bonds(k, view.data());
 }
 
 int BondBrittle::disk_bonds(int k, DiskBond *out, int maxbonds)
@@ -325,18 +403,7 @@ void BondBrittle::collect_stale_slots()
 // the loads of one bond on its owned ends, and their energy and virial
 void BondBrittle::apply_loads(const ContactLoads &L, int i, int j, int nlocal, double ebond)
 {
-  double **f = atom->f, **torque = atom->torque, **x = atom->x;
-  if (i < nlocal) {
-    f[i][0] += L.fx;
-    f[i][1] += L.fy;
-    torque[i][2] += L.torque;
-  }
-  if (j < nlocal) {
-    f[j][0] -= L.fx;
-    f[j][1] -= L.fy;
-    torque[j][2] += L.torque;
-  }
-  if (evflag) tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
+  load(L, i, j, nlocal, ebond);
 }
 
 void BondBrittle::tally(int i, int j, int nlocal, double ebond, double fx, double fy, double delx,

@@ -78,15 +78,24 @@ class BondBrittle : public Bond {
   // returns their count
   int disk_bonds(int k, DiskBond *out, int maxbonds);
 
-  // keep every owned disk's bonds as seen in the last force computation
-  // (costs a few stores per bond; off unless a fix asks)
-  void request_samples() { sampling = 1; }
-  // owned atom k's bonds from the last force computation
-  int sampled_bonds(int k, const DiskBond *&out) const
+  // keep every owned disk's bonds as seen in the force computation of every
+  // step (costs a few stores per bond; off unless a fix asks)
+  void request_samples() { request_samples(1); }
+  // the same, at the steps that are multiples of every (and at every
+  // force computation outside the time steps of a run: setup, run 0, minimize)
+  void request_samples(int every);
+  // owned atom k's bonds from the last sampled force computation, in the
+  // order of the bond list; out stays valid until the fourth call after
+  int sampled_bonds(int k, const DiskBond *&out) const;
+  // the same, into out (at least sampled_count(k) entries)
+  int sampled_bonds(int k, DiskBond *out) const
   {
-    out = &samples[(size_t) k * sample_stride];
-    return sample_count[k];
+    const int n = sample_count[k];
+    const int *e = &sample_entries[(size_t) k * sample_stride];
+    for (int q = 0; q < n; q++) out[q] = seen_in(bond_samples[e[q] >> 1], !(e[q] & 1));
+    return n;
   }
+  int sampled_count(int k) const { return sample_count[k]; }
   // add flags to owned atom k's copy of the state of its bond to partner
   bool flag_bond(int k, tagint partner, int flags);
   // break owned atom k's copy of its bond to partner (closest image b) with
@@ -151,12 +160,54 @@ class BondBrittle : public Bond {
   double dissipated;           // damping work on all bonds, accumulated
   BrittleState state;
 
+  // the samples: one record per entry of the bond list, written once by
+  // the force computation, seen from the first atom (the smaller ID); each
+  // owned disk lists its records, as 2 * record + 1 where it is the second atom
+  struct SampledBond {
+    double ex, ey, angle, N, T, dn, dt, h;
+    int first, second;    // local indices of the two atoms, first the smaller ID
+    int type, broken;
+  };
   int sampling;
+  std::vector<int> sample_every;    // the intervals asked for; 1: every step
   int sample_stride;
-  std::vector<DiskBond> samples;
+  std::vector<SampledBond> bond_samples;
+  std::vector<int> sample_entries;    // sample_stride per owned disk
   std::vector<int> sample_count;
-  void keep_sample(int k, int partner, int type, const BondResponse &r, bool k_first);
+  mutable std::vector<DiskBond> sample_view[4];    // sampled_bonds(k, out&): a ring of views
+  mutable int sample_view_next;
+  bool sample_this_step() const;
+  void keep_sample(int n, int i, int j, int nlocal, int type, const BondResponse &r);
+  static DiskBond seen_in(const SampledBond &b, bool k_first)
+  {
+    DiskBond d;
+    d.partner = k_first ? b.second : b.first;
+    d.type = b.type;
+    d.ex = k_first ? b.ex : -b.ex;
+    d.ey = k_first ? b.ey : -b.ey;
+    // the opposite direction, wrapped as wrap_angle() would (exact: Sterbenz)
+    d.angle = k_first ? b.angle
+                      : (b.angle > 0.0 ? b.angle + BrittleDEM::PI - 2.0 * BrittleDEM::PI
+                                       : b.angle + BrittleDEM::PI);
+    d.N = b.N;
+    d.T = b.T;
+    d.dn = b.dn;
+    d.dt = b.dt;
+    d.h = b.h;
+    d.broken = b.broken;
+    return d;
+  }
+  std::vector<int> slot_cache;    // the state slot of each bond-list entry; -1: look it up
+  bigint slot_cache_build;        // the neighbor->ncalls it was made for
+  // the normal damper of the last bond, reused while type, masses and kn repeat
+  struct DamperMemo {
+    int type;
+    double mi, mj, kn, cn;
+  } damper_memo;
 
+  // response() and apply_loads(), inlined into compute() (defined in bond_brittle.cpp only)
+  inline BondResponse respond(int type, int i, int j, int owner, int s) const;
+  inline void load(const BrittleDEM::ContactLoads &L, int i, int j, int nlocal, double ebond);
   void allocate();
   int state_slot(int i, int j);
   void collect_stale_slots();

@@ -62,13 +62,12 @@ enum class PairSet { INTACT, ANY, TIP, TRACK };
 // pair reaches K_IC and o the other (indices into bonds). A pair of two
 // broken bonds is never evaluated. tag_of(bond index) gives the partner's
 // atom ID.
+// for_each_pair over the nb bonds in the counter-clockwise order of sort_by_angle()
 template <class Bond, class TagOf, class Visit>
-void for_each_pair(const Bond *bonds, int n, PairSet set, TagOf tag_of, Visit visit)
+void for_each_sorted_pair(const Bond *bonds, const int *order, int nb, PairSet set, TagOf tag_of,
+                          Visit visit)
 {
   const bool intact_only = set == PairSet::INTACT || set == PairSet::TRACK;
-  if (n < 2) return;
-  int order[MAX_DISK_BONDS];
-  const int nb = sort_by_angle(bonds, n, order);
   for (int q = 0; q < nb; q++) {
     const int i = order[q], j = order[(q + 1) % nb];
     const Bond &bi = bonds[i], &bj = bonds[j];
@@ -82,6 +81,15 @@ void for_each_pair(const Bond *bonds, int n, PairSet set, TagOf tag_of, Visit vi
   }
 }
 
+template <class Bond, class TagOf, class Visit>
+void for_each_pair(const Bond *bonds, int n, PairSet set, TagOf tag_of, Visit visit)
+{
+  if (n < 2) return;
+  int order[MAX_DISK_BONDS];
+  const int nb = sort_by_angle(bonds, n, order);
+  for_each_sorted_pair(bonds, order, nb, set, tag_of, visit);
+}
+
 // The stress of every pair the criterion evaluates: visit(i, j, c, o, p),
 // as for_each_pair, with p the pair's stress. sample(q) is bond q as a
 // BondSample, constants(c) the PairConstants of the pair whose breaking bond
@@ -92,6 +100,19 @@ template <class Bond, class TagOf, class Sample, class Constants, class Visit>
 void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, Sample sample,
                           Constants constants, Visit visit)
 {
+  if (n < 2) return;
+  int order[MAX_DISK_BONDS];    // sorted once for both passes
+  const int nb = sort_by_angle(bonds, n, order);
+  bool any_broken = false;
+  for (int q = 0; q < nb; q++) any_broken |= bonds[q].broken;
+  // no broken bond: every set evaluates the same pairs, each from its own
+  // bonds, and no tip pair needs the mean (the common case, in one pass)
+  if (!any_broken) {
+    for_each_sorted_pair(bonds, order, nb, set, tag_of, [&](int i, int j, int c, int o) {
+      visit(i, j, c, o, pair_stress(sample(i), sample(j), constants(c)));
+    });
+    return;
+  }
   StressTensor mean{0.0, 0.0, 0.0};
   int intact = 0;
   // TIP: the intact pairs' stresses, by the index of their first bond, kept
@@ -99,7 +120,7 @@ void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, S
   PairStress seen[MAX_DISK_BONDS];
   bool have[MAX_DISK_BONDS] = {false};
   if (set == PairSet::TIP)
-    for_each_pair(bonds, n, PairSet::INTACT, tag_of, [&](int i, int j, int c, int) {
+    for_each_sorted_pair(bonds, order, nb, PairSet::INTACT, tag_of, [&](int i, int j, int c, int) {
       seen[i] = pair_stress(sample(i), sample(j), constants(c));
       have[i] = true;
       const StressTensor t = stress_tensor(seen[i]);
@@ -113,7 +134,7 @@ void for_each_pair_stress(const Bond *bonds, int n, PairSet set, TagOf tag_of, S
     mean.yy /= intact;
     mean.xy /= intact;
   }
-  for_each_pair(bonds, n, set, tag_of, [&](int i, int j, int c, int o) {
+  for_each_sorted_pair(bonds, order, nb, set, tag_of, [&](int i, int j, int c, int o) {
     if (set == PairSet::TIP && (bonds[i].broken || bonds[j].broken)) {
       if (intact == 0) return;
       constexpr double INV_SQRT3 = 1.0 / SQRT3;

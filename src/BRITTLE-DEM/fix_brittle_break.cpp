@@ -173,7 +173,7 @@ void FixBrittleBreak::init()
 {
   bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
-  bond->request_samples();    // the criterion reads the bonds of the last force computation
+  bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
   for (int t = 1; t <= atom->nbondtypes; t++) {
     const double alpha = factor_value > 0.0 ? factor_value : lattice_factor(bond->poisson_ratio(t));
@@ -378,10 +378,10 @@ void FixBrittleBreak::check(bool allow_break)
 
   state.bind(lmp);
   std::vector<Rupture> mine;
-  // the pair constants of the last disk and bond type, reused while they hold
+  // the pair constants of the last disk diameter and bond type, reused while they hold
   PairConstants constants{};
-  double inv_kic = 0.0, cached_h = -1.0;
-  int cached_type = -1, cached_disk = -1;
+  double inv_kic = 0.0, cached_h = -1.0, cached_d = -1.0;
+  int cached_type = -1;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
@@ -394,13 +394,13 @@ void FixBrittleBreak::check(bool allow_break)
     auto sample_of = [&](int q) { return sample(bonds[q]); };
     auto constants_of = [&](int ci) -> const PairConstants & {
       const BondBrittle::DiskBond &c = bonds[ci];
-      if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
-        constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
-                                   bond->poisson_ratio(c.type));
+      const double d = 2.0 * radius[k];
+      if (c.type != cached_type || c.h != cached_h || d != cached_d) {
+        constants = pair_constants(d, c.h, bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
         inv_kic = 1.0 / kic_eff[c.type];
         cached_type = c.type;
         cached_h = c.h;
-        cached_disk = k;
+        cached_d = d;
       }
       return constants;
     };
