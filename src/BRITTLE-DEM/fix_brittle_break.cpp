@@ -248,23 +248,27 @@ void FixBrittleBreak::setup(int)
 
 void FixBrittleBreak::count_slots(int k, double *counts)
 {
-  const tagint *tag = atom->tag;
+  const tagint me = atom->tag[k];
+  const int nbond = atom->num_bond[k];
+  const int *type = atom->bond_type[k];
   bool any_off = false;
-  for (int m = 0; m < atom->num_bond[k]; m++) any_off |= atom->bond_type[k][m] <= 0;
-  int nbonds = 0, nbroken = 0;
+  for (int m = 0; m < nbond; m++) any_off |= type[m] <= 0;
+  int nbonds = 0, nbroken = 0, mine[2] = {0, 0};
   for (int q = 0; q < state.nslots; q++) {
     const tagint p = state.partner(k, q);
     if (p == 0) continue;
-    const bool broken = state.flags(k, q) & BrittleState::BROKEN;
+    const int broken = (state.flags(k, q) & BrittleState::BROKEN) ? 1 : 0;
     bool off = false;
     if (any_off && !broken)
-      for (int m = 0; m < atom->num_bond[k]; m++)
-        if (atom->bond_atom[k][m] == p) off = atom->bond_type[k][m] <= 0;
+      for (int m = 0; m < nbond; m++)
+        if (atom->bond_atom[k][m] == p) off = type[m] <= 0;
     if (off) continue;    // neither intact nor broken: the user turned it off
     nbonds++;
     nbroken += broken;
-    if (tag[k] < p || p == BrittleState::GONE_PARTNER) counts[broken ? 1 : 0] += 1.0;
+    mine[broken] += me < p || p == BrittleState::GONE_PARTNER;    // each bond once
   }
+  counts[0] += mine[0];    // whole numbers: the same sums in any order
+  counts[1] += mine[1];
   if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
 }
 
