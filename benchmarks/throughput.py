@@ -48,6 +48,9 @@ CONFIGS = {
     "check10": ("brittle", {"model": "brittle_check", "every": 10}),
     "check1": ("brittle", {"model": "brittle_check", "every": 1}),
 }
+# --baseline LAUNCHER: the brittle configurations again with another build
+# (e.g. the code before a change), in the same alternation
+BASELINE = {f"{name}@base": ("base", v) for name, (key, v) in CONFIGS.items() if key == "brittle"}
 # issue 17's acceptance: time per step against harmonic (1 rank), at most
 TARGETS = {"check1": 3.0, "check10": 2.2, "bond": 2.0}
 GRANULAR_MARGIN = 1.4    # check1 at least this much faster than granular
@@ -55,6 +58,7 @@ SPEEDUP_TARGET = 1.7     # 2 ranks against 1, for check1
 MEMORY_TARGET = 2.0      # peak memory against harmonic, every configuration
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+CPU = re.compile(r"([0-9.]+)% CPU use with")
 
 
 def run_one(cmd_prefix, launcher, variables, workdir):
@@ -74,8 +78,11 @@ def run_one(cmd_prefix, launcher, variables, workdir):
     if os.waitstatus_to_exitcode(status) != 0 or not m:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{err[-2000:]}\n{text[-2000:]}")
     loop, procs, steps, atoms = m[-1]
-    return {"loop_s": float(loop), "ranks": int(procs), "steps": int(steps), "atoms": int(atoms),
-            "peak_mb": usage.ru_maxrss / 1024.0, "command": " ".join(cmd)}
+    cpu = CPU.findall(text)
+    share = float(cpu[-1]) / 100.0 if cpu else 1.0
+    return {"loop_s": float(loop), "cpu_s": float(loop) * share, "ranks": int(procs),
+            "steps": int(steps), "atoms": int(atoms), "peak_mb": usage.ru_maxrss / 1024.0,
+            "command": " ".join(cmd)}
 
 
 def spread(values):
@@ -98,6 +105,7 @@ def summarise(runs, configs, ranks):
             per_step = [r["loop_s"] / r["steps"] for r in rows]
             rate = [r["atoms"] * r["steps"] / r["loop_s"] for r in rows]
             entry = {"ms_per_step": spread([1e3 * t for t in per_step]),
+                     "cpu_ms_per_step": spread([1e3 * r["cpu_s"] / r["steps"] for r in rows]),
                      "atom_steps_per_s": spread(rate),
                      "peak_mb": spread([r["peak_mb"] for r in rows])}
             if all(ref):
@@ -107,6 +115,8 @@ def summarise(runs, configs, ranks):
                                               (h["atoms"] * h["steps"] / h["loop_s"])
                                               for r, h in zip(rows, ref)])
                 entry["memory_ratio"] = spread([r["peak_mb"] / h["peak_mb"] for r, h in zip(rows, ref)])
+                entry["cpu_ratio"] = spread([(r["cpu_s"] / r["steps"]) / (h["cpu_s"] / h["steps"])
+                                             for r, h in zip(rows, ref)])
             if nr != 1:
                 one = [by.get((k, c, 1)) for k in repeats if (k, c, nr) in by]
                 if all(one):
@@ -122,14 +132,15 @@ def fmt(s, f="{:.2f}"):
 
 def print_table(table, configs, ranks, atoms):
     print(f"\n{atoms} disks; median (min-max) over the repeats; ratios against harmonic on the same ranks")
-    head = f"{'config':10s} {'ranks':>5s} {'ms/step':>22s} {'x harmonic':>20s} {'Matom-steps/s':>22s} {'peak MB':>22s} {'mem x harm.':>18s} {'2-rank speed-up':>18s}"
+    head = (f"{'config':13s} {'ranks':>5s} {'ms/step':>22s} {'x harmonic':>20s} {'CPU x harmonic':>20s} "
+            f"{'Matom-steps/s':>22s} {'peak MB':>18s} {'mem x harm.':>18s} {'2-rank speed-up':>18s}")
     print(head)
     for nr in ranks:
         for c in configs:
             e = table[f"{c}@{nr}"]
             rate = {k: (v / 1e6 if k != "n" else v) for k, v in e["atom_steps_per_s"].items()}
-            print(f"{c:10s} {nr:5d} {fmt(e['ms_per_step']):>22s} {fmt(e.get('time_ratio')):>20s} "
-                  f"{fmt(rate):>22s} {fmt(e['peak_mb'], '{:.0f}'):>22s} "
+            print(f"{c:13s} {nr:5d} {fmt(e['ms_per_step']):>22s} {fmt(e.get('time_ratio')):>20s} "
+                  f"{fmt(e.get('cpu_ratio')):>20s} {fmt(rate):>22s} {fmt(e['peak_mb'], '{:.0f}'):>18s} "
                   f"{fmt(e.get('memory_ratio')):>18s} {fmt(e.get('speedup')):>18s}")
 
 
@@ -164,6 +175,8 @@ def main():
     ap.add_argument("--label", default="latest", help="results file benchmarks/results/throughput/LABEL.json")
     ap.add_argument("--lmp", default="/usr/bin/lmp")
     ap.add_argument("--brittle", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    ap.add_argument("--baseline", help="lmp_brittle of another build: its bond, check10 and check1 "
+                    "run too, as bond@base, ... (a before/after comparison in one run)")
     ap.add_argument("--no-save", action="store_true")
     args = ap.parse_args()
     if args.quick:
@@ -172,7 +185,10 @@ def main():
     if "harmonic" not in configs:
         configs.insert(0, "harmonic")
     ranks = [int(r) for r in args.ranks.split(",")]
-    launchers = {"lmp": args.lmp, "brittle": args.brittle}
+    launchers = {"lmp": args.lmp, "brittle": args.brittle, "base": args.baseline}
+    if args.baseline:
+        CONFIGS.update(BASELINE)
+        configs += [c for c in BASELINE if c.split("@")[0] in configs]
     mpirun = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np"]
 
     runs = []
@@ -190,21 +206,39 @@ def main():
                     runs.append(r)
                     done = len(runs)
                     eta = (time.time() - start) / done * (total - done)
-                    print(f"[{done}/{total}] repeat {rep} {c:9s} {nr} rank(s): "
+                    print(f"[{done}/{total}] repeat {rep} {c:13s} {nr} rank(s): "
                           f"{1e3 * r['loop_s'] / r['steps']:8.2f} ms/step, {r['peak_mb']:7.1f} MB"
                           f"  (ETA {eta:.0f} s)", flush=True)
     table = summarise(runs, configs, ranks)
     atoms = runs[0]["atoms"]
     print_table(table, configs, ranks, atoms)
     checks = acceptance(table, ranks)
-    print("\nacceptance (issue 17, 1-rank medians):")
+    print("\nacceptance (issue 17, 1-rank medians of the wall time):")
     for text, value, ok in checks:
         print(f"  {'met   ' if ok else 'MISSED'} {text}: {value:.2f}")
+    cpu = {c: table[f"{c}@1"]["cpu_ratio"]["median"] for c in TARGETS
+           if f"{c}@1" in table and "cpu_ratio" in table[f"{c}@1"]}
+    if cpu:
+        print("  the same from the loop's CPU time (less sensitive to other jobs on the machine): " +
+              ", ".join(f"{c} {v:.2f}x" for c, v in cpu.items()))
+    speedups = {}
+    for nr in ranks:
+        for c in configs:
+            if c.endswith("@base") and f"{c}@{nr}" in table and f"{c[:-5]}@{nr}" in table:
+                new, old = table[f"{c[:-5]}@{nr}"], table[f"{c}@{nr}"]
+                speedups[f"{c[:-5]}@{nr}"] = {
+                    "wall": old["ms_per_step"]["median"] / new["ms_per_step"]["median"],
+                    "cpu": old["cpu_ms_per_step"]["median"] / new["cpu_ms_per_step"]["median"]}
+    if speedups:
+        print("\nspeed-up against the baseline build (its time / this build's time, medians):")
+        for k, v in speedups.items():
+            print(f"  {k:12s} wall {v['wall']:.2f}x, CPU {v['cpu']:.2f}x")
     result = {"label": args.label, "date": time.strftime("%Y-%m-%d %H:%M:%S"),
               "command": " ".join([sys.executable] + sys.argv), "atoms": atoms,
               "steps": args.steps, "repeats": args.repeats, "host_cpus": os.cpu_count(),
               "load_average_end": os.getloadavg(), "table": table,
               "acceptance": [{"target": t, "value": v, "met": ok} for t, v, ok in checks],
+              "baseline": args.baseline, "speedup_against_baseline": speedups,
               "runs": runs}
     if not args.no_save:
         os.makedirs(RESULTS, exist_ok=True)
