@@ -396,9 +396,9 @@ void FixBrittleBreak::check(bool allow_break)
 
     auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
     auto sample_of = [&](int q) { return sample(bonds[q]); };
+    const double d = 2.0 * radius[k];
     auto constants_of = [&](int ci) -> const PairConstants & {
       const BondBrittle::DiskBond &c = bonds[ci];
-      const double d = 2.0 * radius[k];
       if (c.type != cached_type || c.h != cached_h || d != cached_d) {
         constants = pair_constants(d, c.h, bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
         inv_kic = 1.0 / kic_eff[c.type];
@@ -408,13 +408,13 @@ void FixBrittleBreak::check(bool allow_break)
       }
       return constants;
     };
+    double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
     for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int, int, int ci, int oi,
                                                                               const PairStress &p) {
       const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
       constants_of(ci);    // inv_kic of this pair's bond type
       const double ratio = p.K_tt * inv_kic;
-      peratom[k][0] = std::max(peratom[k][0], ratio);
-      counts[2] = std::max(counts[2], ratio);
+      disk_max = std::max(disk_max, ratio);
       if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
         const tagint ta = tag[k], tb = tag[c.partner];
         const double released = rupture_release(c.N, c.T, c.dn, c.dt);
@@ -423,6 +423,8 @@ void FixBrittleBreak::check(bool allow_break)
                         tag[k], tag[o.partner], released});
       }
     });
+    peratom[k][0] = disk_max;
+    counts[2] = std::max(counts[2], disk_max);
   }
 
   double all[3];
