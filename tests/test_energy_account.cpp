@@ -4,6 +4,9 @@
 // kinetic energy of a disc.
 #include "lammps_session.h"
 
+#include "input.h"
+#include "lammps.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,4 +109,75 @@ TEST(EnergyAccount, SpinningDiscHasDiscKineticEnergy)
   const double I = 0.5 * 1.0 * 0.25;    // m r^2 / 2
   EXPECT_NEAR(s.equal_variable("rot"), 0.5 * I * 9.0, 1e-14);
   EXPECT_NEAR(s.equal_variable("trans"), 0.5 * (0.25 + 0.0625), 1e-14);
+}
+
+// Through fracture: the tension panel (examples/tension-panel, L/d 11) pulled
+// until it breaks through, at 0.3, 0.15 and 0.075 of the critical step.
+// Velocity Verlet conserves, for a linear lattice, the modified energy
+// E - dt^2/8 sum |f|^2/m (compute brittle/energy's 7th term is the
+// difference), and a rupture is booked so that it jumps by exactly the
+// energy the bond takes out (its force still acts in the half kick after the
+// check). So: the scalar balance (account - initial) / boundary work is at
+// the level of the contact law's nonlinearity and the dampers, far below
+// the integrator's O(dt^2); the six physical terms alone balance to O(dt^2)
+// (their order, undamped, is the least squares slope of log|error| on log
+// dt). Booked as before this issue both were first order (damped: -4.6e-3,
+// -2.8e-3, -1.3e-3 of the work).
+namespace {
+struct PanelBalance {
+  double balance;     // the scalar's
+  double physical;    // terms 1 to 6 only (the initial 7th term is nil: no strain, no load)
+  double ruptures, through;
+};
+
+PanelBalance panel_balance(double factor, double damp)
+{
+  LammpsSession s;
+  s.cmd("variable Ld index 11\nvariable transits index 10\nvariable scene index mt\n"
+        "variable dtfactor index " + num(factor) + "\nvariable damp index " + num(damp));
+  s.lmp->input->file(BRITTLE_SOURCE_DIR "/examples/tension-panel/in.panel");
+  s.cmd("variable broke equal f_break[2]-${nprecut}\n"
+        "variable physical equal v_balance-c_E[7]/c_E[6]");
+  return {s.equal_variable("balance"), s.equal_variable("physical"), s.equal_variable("broke"),
+          s.equal_variable("through")};
+}
+
+double fitted_order(const double *dt, const double *err, int n)
+{
+  double mx = 0.0, my = 0.0;
+  for (int k = 0; k < n; k++) {
+    mx += std::log(dt[k]) / n;
+    my += std::log(std::fabs(err[k])) / n;
+  }
+  double sxy = 0.0, sxx = 0.0;
+  for (int k = 0; k < n; k++) {
+    sxy += (std::log(dt[k]) - mx) * (std::log(std::fabs(err[k])) - my);
+    sxx += (std::log(dt[k]) - mx) * (std::log(dt[k]) - mx);
+  }
+  return sxy / sxx;
+}
+}    // namespace
+
+TEST(EnergyAccount, BalanceThroughRuptureIsSecondOrderInTheTimeStep)
+{
+  const double factors[3] = {0.3, 0.15, 0.075};
+  for (double damp : {0.05, 0.0}) {
+    double physical[3];
+    for (int k = 0; k < 3; k++) {
+      const PanelBalance b = panel_balance(factors[k], damp);
+      physical[k] = b.physical;
+      std::printf("damp %g, dt = %g of the critical step: %.0f ruptures, broken through %g; balance "
+                  "of the account %.3e, of its six terms %.3e, of the boundary work\n",
+                  damp, factors[k], b.ruptures, b.through, b.balance, b.physical);
+      EXPECT_EQ(b.through, 1.0);
+      EXPECT_GT(b.ruptures, 10.0);
+      EXPECT_LT(std::fabs(b.balance), 1e-5) << "damp " << damp << ", dt factor " << factors[k];
+    }
+    EXPECT_LT(std::fabs(physical[0]), 2e-3) << "damp " << damp;    // the decks' step, 0.3
+    if (damp == 0.0) {
+      const double p = fitted_order(factors, physical, 3);
+      std::printf("undamped: fitted order of the six terms' balance %.2f\n", p);
+      EXPECT_NEAR(p, 2.0, 0.3);
+    }
+  }
 }

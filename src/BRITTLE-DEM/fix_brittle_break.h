@@ -118,6 +118,7 @@ class FixBrittleBreak : public Fix {
   void set_reference();
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
+  void book_half_step(std::vector<Rupture> &breaks);
   void open_record();
   void count_slots(int k, double *counts);
   bool broken_now(int k, tagint partner) const;
