@@ -188,7 +188,7 @@ void FixBrittleBreak::init()
 {
   bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
-  bond->request_samples();    // the criterion reads the bonds of the last force computation
+  bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
   for (int t = 1; t <= atom->nbondtypes; t++) {
     const double alpha = factor_value > 0.0 ? factor_value : lattice_factor(bond->poisson_ratio(t));
@@ -276,23 +276,27 @@ void FixBrittleBreak::setup(int)
 
 void FixBrittleBreak::count_slots(int k, double *counts)
 {
-  const tagint *tag = atom->tag;
+  const tagint me = atom->tag[k];
+  const int nbond = atom->num_bond[k];
+  const int *type = atom->bond_type[k];
   bool any_off = false;
-  for (int m = 0; m < atom->num_bond[k]; m++) any_off |= atom->bond_type[k][m] <= 0;
-  int nbonds = 0, nbroken = 0;
+  for (int m = 0; m < nbond; m++) any_off |= type[m] <= 0;
+  int nbonds = 0, nbroken = 0, mine[2] = {0, 0};
   for (int q = 0; q < state.nslots; q++) {
     const tagint p = state.partner(k, q);
     if (p == 0) continue;
-    const bool broken = state.flags(k, q) & BrittleState::BROKEN;
+    const int broken = (state.flags(k, q) & BrittleState::BROKEN) ? 1 : 0;
     bool off = false;
     if (any_off && !broken)
-      for (int m = 0; m < atom->num_bond[k]; m++)
-        if (atom->bond_atom[k][m] == p) off = atom->bond_type[k][m] <= 0;
+      for (int m = 0; m < nbond; m++)
+        if (atom->bond_atom[k][m] == p) off = type[m] <= 0;
     if (off) continue;    // neither intact nor broken: the user turned it off
     nbonds++;
     nbroken += broken;
-    if (tag[k] < p || p == BrittleState::GONE_PARTNER) counts[broken ? 1 : 0] += 1.0;
+    mine[broken] += me < p || p == BrittleState::GONE_PARTNER;    // each bond once
   }
+  counts[0] += mine[0];    // whole numbers: the same sums in any order
+  counts[1] += mine[1];
   if (nbonds > 0) peratom[k][1] = (double) nbroken / nbonds;
 }
 
@@ -406,10 +410,10 @@ void FixBrittleBreak::check(bool allow_break)
 
   state.bind(lmp);
   std::vector<Rupture> mine;
-  // the pair constants of the last disk and bond type, reused while they hold
+  // the pair constants of the last disk diameter and bond type, reused while they hold
   PairConstants constants{};
-  double inv_kic = 0.0, cached_h = -1.0;
-  int cached_type = -1, cached_disk = -1;
+  double inv_kic = 0.0, cached_h = -1.0, cached_d = -1.0;
+  int cached_type = -1;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   // pairs track: the tips first; the disks near one, and the pairs of a
   // triangle a crack has entered, are theirs (as in brittle/quasistatic)
@@ -424,26 +428,26 @@ void FixBrittleBreak::check(bool allow_break)
 
     auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
     auto sample_of = [&](int q) { return sample(bonds[q]); };
+    const double d = 2.0 * radius[k];
     auto constants_of = [&](int ci) -> const PairConstants & {
       const BondBrittle::DiskBond &c = bonds[ci];
-      if (c.type != cached_type || c.h != cached_h || k != cached_disk) {
-        constants = pair_constants(2.0 * radius[k], c.h, bond->youngs_modulus(c.type),
-                                   bond->poisson_ratio(c.type));
+      if (c.type != cached_type || c.h != cached_h || d != cached_d) {
+        constants = pair_constants(d, c.h, bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
         inv_kic = 1.0 / kic_eff[c.type];
         cached_type = c.type;
         cached_h = c.h;
-        cached_disk = k;
+        cached_d = d;
       }
       return constants;
     };
+    double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
     for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
                                                                               const PairStress &p) {
       if (tips && tips->entered(k, bonds[i].partner, bonds[j].partner)) return;
       const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
       constants_of(ci);    // inv_kic of this pair's bond type
       const double ratio = p.K_tt * inv_kic;
-      peratom[k][0] = std::max(peratom[k][0], ratio);
-      counts[2] = std::max(counts[2], ratio);
+      disk_max = std::max(disk_max, ratio);
       if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
         const tagint ta = tag[k], tb = tag[c.partner];
         const double released = rupture_release(c.N, c.T, c.dn, c.dt);
@@ -452,6 +456,8 @@ void FixBrittleBreak::check(bool allow_break)
                         tag[k], tag[o.partner], released});
       }
     });
+    peratom[k][0] = disk_max;
+    counts[2] = std::max(counts[2], disk_max);
   }
 
   if (tips) add_tip_advances(mine, counts[2], allow_break);
