@@ -453,7 +453,7 @@ void FixBrittleBreak::check(bool allow_break)
         const double released = rupture_release(c.N, c.T, c.dn, c.dt);
         mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
                         0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
-                        tag[k], tag[o.partner], released});
+                        tag[k], tag[o.partner], released, false, {0.0, 0.0, 0.0, 0.0}});
       }
     });
     peratom[k][0] = disk_max;
@@ -493,9 +493,8 @@ void FixBrittleBreak::add_tip_advances(std::vector<Rupture> &mine, double &top, 
   for (const BrittleTipTrack::Advance &a : tips->tips([&](int type) { return kic[type]; })) {
     top = std::max(top, a.ratio);
     if (!allow_break || a.ratio < 1.0) continue;
-    Rupture r{a.a, a.b, a.ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0};
-    r.tip = true;
-    std::copy(a.line, a.line + 4, r.line);
+    Rupture r{a.a, a.b, a.ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0, true,
+              {a.line[0], a.line[1], a.line[2], a.line[3]}};
     mine.push_back(r);
   }
 }
@@ -601,9 +600,8 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   std::vector<Rupture> all;
   for (int q = 0; q < total; q += PACK) {
     const double *v = &recv[q];
-    Rupture r{(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6], (tagint) v[7], v[8]};
-    r.tip = v[9] != 0.0;
-    std::copy(v + 10, v + 14, r.line);
+    Rupture r{(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6], (tagint) v[7], v[8],
+              v[9] != 0.0, {v[10], v[11], v[12], v[13]}};
     all.push_back(r);
   }
   // by bond, then the largest ratio first, then the smaller disk ID

@@ -55,8 +55,10 @@ class FixBrittleBreak : public Fix {
     double xm, ym;        // bond midpoint
     tagint disk, other;   // the disk of the pair and the other bond's partner
     double released;      // elastic energy the bond loses by breaking
-    bool tip = false;     // a crack tip's advance (pairs track): disk is the tip's third disk, other 0
-    double line[4] = {0.0, 0.0, 0.0, 0.0};    // its ideal line (BrittleTipTrack::Advance)
+    // (no default member initializers: LAMMPS's in-tree build is C++11, where
+    // they would stop brace initialisation; members left out are zero)
+    bool tip;             // a crack tip's advance (pairs track): disk is the tip's third disk, other 0
+    double line[4];       // its ideal line (BrittleTipTrack::Advance)
   };
   // elastic energy released by the ruptures so far (the same on all ranks).
   // The bond energy of a step is tallied before that step's check, so the
