@@ -8,6 +8,7 @@
 
 using namespace BrittleDEM;
 using BrittleDEMTest::Dofs;
+using BrittleDEMTest::random_bond;
 
 namespace {
 double energy(const Dofs &q, double l0, double a0, double kn, double kt)
@@ -26,11 +27,7 @@ TEST(ContactLaw, LoadsAreExactDerivativesOfTheEnergy)
   for (int trial = 0; trial < 500; trial++) {
     const double l0 = 1.0 + 0.1 * u(rng);
     const double a0 = 3.2 * u(rng);    // includes reference directions near +-pi
-    Dofs q{u(rng), u(rng), 0, 0, 20.0 * u(rng), 20.0 * u(rng)};
-    const double dir = a0 + 0.5 * (q.thi + q.thj) + 0.3 * u(rng);
-    const double len = l0 * (1.0 + 0.05 * u(rng));
-    q.xj = q.xi + len * std::cos(dir);
-    q.yj = q.yi + len * std::sin(dir);
+    Dofs q = random_bond(rng, u, l0, a0);
 
     const ContactKinematics k = contact_kinematics(q.xj - q.xi, q.yj - q.yi, l0, a0, q.thi, q.thj);
     const ContactLoads L = contact_loads(k, l0, kn * k.dn, kt * k.dt);
@@ -161,11 +158,7 @@ TEST(ContactLaw, EndPowersAreMinusTheRateOfTheBondEnergy)
   for (int trial = 0; trial < 500; trial++) {
     const double l0 = 1.0 + 0.1 * u(rng);
     const double a0 = 3.2 * u(rng);
-    Dofs q{u(rng), u(rng), 0, 0, 20.0 * u(rng), 20.0 * u(rng)};
-    const double dir = a0 + 0.5 * (q.thi + q.thj) + 0.3 * u(rng);
-    const double len = l0 * (1.0 + 0.05 * u(rng));
-    q.xj = q.xi + len * std::cos(dir);
-    q.yj = q.yi + len * std::sin(dir);
+    Dofs q = random_bond(rng, u, l0, a0);
     const Dofs v{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};    // velocities and spins
     auto at = [&](double t) {
       return Dofs{q.xi + t * v.xi, q.yi + t * v.yi, q.xj + t * v.xj,

@@ -9,6 +9,7 @@
 
 using namespace BrittleDEM;
 using BrittleDEMTest::Dofs;
+using BrittleDEMTest::random_bond;
 
 namespace {
 // U = kn g^2 / 2 when closed, 0 when open
@@ -30,11 +31,7 @@ TEST(FaceContact, LoadsAreExactDerivativesOfTheEnergy)
     const double l0 = 1.0 + 0.1 * u(rng);
     const double a0 = 3.2 * u(rng);
     const double psi = 1.5 * u(rng);
-    Dofs q{u(rng), u(rng), 0, 0, 20.0 * u(rng), 20.0 * u(rng)};
-    const double dir = a0 + 0.5 * (q.thi + q.thj) + 0.3 * u(rng);
-    const double len = l0 * (1.0 + 0.05 * u(rng));
-    q.xj = q.xi + len * std::cos(dir);
-    q.yj = q.yi + len * std::sin(dir);
+    Dofs q = random_bond(rng, u, l0, a0);
     const FaceKinematics f = face_kinematics(q.xj - q.xi, q.yj - q.yi, l0, a0, psi, q.thi, q.thj);
     if (f.g >= -1e-4) continue;    // away from the kink of U at g = 0
     closed++;
