@@ -12,27 +12,22 @@
 using namespace BrittleDEM;
 
 namespace {
-TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &xy,
-                    const std::vector<double> &u)
+// a lattice triangle's corners at their positions (the integral's weights
+// depend on positions only; the displacements enter by the dot product)
+TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &xy)
 {
-  TipTriangle c;
+  TipTriangle c{};
   for (int a = 0; a < 3; a++) {
-    const int v = t.v[a];
-    c.x[a] = xy[2 * v];
-    c.y[a] = xy[2 * v + 1];
-    c.ux[a] = u[3 * v];
-    c.uy[a] = u[3 * v + 1];
+    c.x[a] = xy[2 * t.v[a]];
+    c.y[a] = xy[2 * t.v[a] + 1];
   }
   return c;
 }
-}    // namespace
 
-namespace {
 TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize &size, const TipMaterial &m)
 {
   const std::vector<double> &xy = tracker.positions();
   const auto &tri = tracker.triangles();
-  const std::vector<double> none(3 * xy.size() / 2, 0.0);    // positions only
   const CrackTracker::Line l = tracker.line_at(t);
   const double behind = tracker.crack_length_behind(t, size.r_out * m.d);
   // at least the first ring of triangles around the tip (1.5 d)
@@ -52,7 +47,7 @@ TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize
   std::map<int, int> slot;    // disk -> its entry in g.disk
   auto add = [&](int o, int field) {
     TipWeights w;
-    if (!integral.weights(corners(tri[o], xy, none), corners(tri[field], xy, none), w)) return;
+    if (!integral.weights(corners(tri[o], xy), corners(tri[field], xy), w)) return;
     for (int a = 0; a < 3; a++) {
       const int v = tri[field].v[a];
       auto it = slot.find(v);
