@@ -37,7 +37,7 @@ void BrittleTipTrack::fill_owned(const BrittleState &state, double **reference)
 {
   const int nlocal = atom->nlocal, nmax = atom->nmax;
   ref.resize(2 * (size_t) nmax);
-  disp.resize(2 * (size_t) nmax);
+  disp.resize(3 * (size_t) nmax);
   slots.resize(3 * (size_t) nslots * nmax);
   double **x = atom->x;
   for (int i = 0; i < nlocal; i++) {
@@ -45,7 +45,7 @@ void BrittleTipTrack::fill_owned(const BrittleState &state, double **reference)
     domain->unmap(x[i], atom->image[i], xu);
     for (int c = 0; c < 2; c++) {
       ref[2 * i + c] = reference[i][c];
-      disp[2 * i + c] = xu[c] - reference[i][c];
+      disp[3 * i + c] = xu[c] - reference[i][c];
     }
     for (int s = 0; s < nslots; s++) {
       double *v = &slots[3 * ((size_t) nslots * i + s)];
@@ -76,8 +76,8 @@ int BrittleTipTrack::pack_forward(int n, int *list, double *buf, int pbc_flag, i
     const int j = list[q];
     buf[m++] = ref[2 * j] + dx;
     buf[m++] = ref[2 * j + 1] + dy;
-    buf[m++] = disp[2 * j];
-    buf[m++] = disp[2 * j + 1];
+    buf[m++] = disp[3 * j];
+    buf[m++] = disp[3 * j + 1];
     for (int c = 0; c < 3 * nslots; c++) buf[m++] = slots[3 * (size_t) nslots * j + c];
   }
   return m;
@@ -88,7 +88,7 @@ void BrittleTipTrack::unpack_forward(int n, int first, double *buf)
   int m = 0;
   for (int i = first; i < first + n; i++) {
     for (int c = 0; c < 2; c++) ref[2 * i + c] = buf[m++];
-    for (int c = 0; c < 2; c++) disp[2 * i + c] = buf[m++];
+    for (int c = 0; c < 2; c++) disp[3 * i + c] = buf[m++];
     for (int c = 0; c < 3 * nslots; c++) slots[3 * (size_t) nslots * i + c] = buf[m++];
   }
 }
@@ -197,15 +197,13 @@ bool BrittleTipTrack::entered(int k, int i, int j) const
   return t >= 0 && tracker->broken_edges(t) > 0;
 }
 
-std::vector<BrittleTipTrack::TipCandidate> BrittleTipTrack::candidates() const
+std::vector<BrittleTipTrack::Advance> BrittleTipTrack::tips() const
 {
   const BondBrittle *bond = BondBrittle::of(lmp);
   const tagint *tag = atom->tag;
   double **x = atom->x;
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int nlocal = atom->nlocal;
   const auto &tri = tracker->triangles();
-  std::vector<double> u(3 * (size_t) nall, 0.0);
-  for (int i = 0; i < nall; i++) u[3 * i] = disp[2 * i], u[3 * i + 1] = disp[2 * i + 1];
   auto material = [&](int t) {
     int type = 0;
     for (int e : tri[t].e) type = std::max(type, links[e].type);
@@ -218,8 +216,8 @@ std::vector<BrittleTipTrack::TipCandidate> BrittleTipTrack::candidates() const
       if (tag[v] < tag[lowest]) lowest = v;
     return lowest < nlocal;
   };
-  std::vector<TipCandidate> out;
-  for (const TipAdvance &a : evaluate_tips(*tracker, u, size, material, mine, &cache)) {
+  std::vector<Advance> out;
+  for (const TipAdvance &a : evaluate_tips(*tracker, disp, size, material, mine, &cache)) {
     const int exit = a.advance.exit;
     if (exit < 0 || a.kink.K_eq <= 0.0) continue;
     const Link &l = links[exit];
@@ -229,9 +227,9 @@ std::vector<BrittleTipTrack::TipCandidate> BrittleTipTrack::candidates() const
       if (v != l.i && v != l.j) opposite = v;
     const double mx = 0.5 * (ref[2 * l.i] + ref[2 * l.j]), my = 0.5 * (ref[2 * l.i + 1] + ref[2 * l.j + 1]);
     const CrackTracker::Line &n = a.advance.line;
-    Advance adv{std::min(tag[l.i], tag[l.j]), std::max(tag[l.i], tag[l.j]), tag[opposite], a.kink.K_eq, 0.0,
-                0.5 * (x[l.i][0] + x[l.j][0]), 0.5 * (x[l.i][1] + x[l.j][1]), {n.px - mx, n.py - my, n.tx, n.ty}};
-    out.push_back({adv, l.type});
+    out.push_back({std::min(tag[l.i], tag[l.j]), std::max(tag[l.i], tag[l.j]), tag[opposite], a.kink.K_eq,
+                   l.type, 0.5 * (x[l.i][0] + x[l.j][0]), 0.5 * (x[l.i][1] + x[l.j][1]),
+                   {n.px - mx, n.py - my, n.tx, n.ty}});
   }
   return out;
 }

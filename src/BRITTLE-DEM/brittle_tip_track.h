@@ -51,7 +51,7 @@ class BrittleTipTrack : protected Pointers {
     tagint a, b;       // the exit bond's atom IDs, a < b
     tagint opposite;   // the tip triangle's disk across the exit
     double K_eq;       // MTS equivalent K of the tip
-    double ratio;      // K_eq / K_IC
+    int type;          // the exit bond's type
     double xm, ym;     // the exit bond's midpoint now
     double line[4];    // the advance's ideal line: point - reference midpoint of a-b, direction
   };
@@ -71,18 +71,8 @@ class BrittleTipTrack : protected Pointers {
   bool near_tip(int k) const { return near[k] != 0; }
   // the triangle of disk k and its partners i, j (local indices) has a broken edge
   bool entered(int k, int i, int j) const;
-  // the tips of this rank (their smallest-ID disk is owned) with K_eq > 0;
-  // kic(type): the toughness of a bond type
-  template <class Toughness> std::vector<Advance> tips(Toughness kic) const
-  {
-    std::vector<Advance> out;
-    for (const TipCandidate &c : candidates()) {
-      Advance a = c.advance;
-      a.ratio = a.K_eq / kic(c.type);
-      out.push_back(a);
-    }
-    return out;
-  }
+  // the tips of this rank (their smallest-ID disk is owned) with K_eq > 0
+  std::vector<Advance> tips() const;
   // keep the line of an advance for its bond (called on every rank with the same list)
   void keep_line(tagint a, tagint b, const double line[4]);
   // every kept line, 6 doubles each (a, b, line), for restart files
@@ -94,7 +84,8 @@ class BrittleTipTrack : protected Pointers {
 
  private:
   BrittleDEM::TipDomainSize size;
-  // per local atom, as sent: reference position, displacement, slots
+  // per local atom, as sent: reference position, displacement (ux, uy and
+  // a rotation slot left 0, the layout evaluate_tips reads), slots
   std::vector<double> ref, disp, slots;
   int nslots = 0;
   std::unique_ptr<BrittleDEM::CrackTracker> tracker;
@@ -112,11 +103,6 @@ class BrittleTipTrack : protected Pointers {
   std::vector<char> last_broken;    // the links' broken flags when near, touched and the cache were made
   mutable BrittleDEM::TipCache cache;    // the tips' geometry while no link breaks
 
-  struct TipCandidate {
-    Advance advance;
-    int type;
-  };
-  std::vector<TipCandidate> candidates() const;
   void fill_owned(const BrittleState &state, double **reference);
   void build();
   void store_line(int link);

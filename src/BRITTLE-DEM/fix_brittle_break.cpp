@@ -490,10 +490,11 @@ void FixBrittleBreak::check(bool allow_break)
 
 void FixBrittleBreak::add_tip_advances(std::vector<Rupture> &mine, double &top, bool allow_break)
 {
-  for (const BrittleTipTrack::Advance &a : tips->tips([&](int type) { return kic[type]; })) {
-    top = std::max(top, a.ratio);
-    if (!allow_break || a.ratio < 1.0) continue;
-    Rupture r{a.a, a.b, a.ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0, true,
+  for (const BrittleTipTrack::Advance &a : tips->tips()) {
+    const double ratio = a.K_eq / kic[a.type];
+    top = std::max(top, ratio);
+    if (!allow_break || ratio < 1.0) continue;
+    Rupture r{a.a, a.b, ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0, true,
               {a.line[0], a.line[1], a.line[2], a.line[3]}};
     mine.push_back(r);
   }
