@@ -40,6 +40,15 @@ BondSample sample(const BondBrittle::DiskBond &b)
 {
   return {b.ex, b.ey, b.N, b.T, b.dn, b.dt};
 }
+// owned disk k's sample of its intact bond to partner (nullptr if none)
+const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint *tag, int k, tagint partner)
+{
+  const BondBrittle::DiskBond *bonds;
+  const int n = bond->sampled_bonds(k, bonds);
+  for (int m = 0; m < n; m++)
+    if (tag[bonds[m].partner] == partner && !bonds[m].broken) return &bonds[m];
+  return nullptr;
+}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -509,11 +518,7 @@ void FixBrittleBreak::book_tip_advances(std::vector<Rupture> &breaks)
     const Rupture &r = breaks[q];
     const int ia = atom->map(r.a);
     if (!r.tip || ia < 0 || ia >= atom->nlocal) continue;
-    const BondBrittle::DiskBond *bonds;
-    const int n = bond->sampled_bonds(ia, bonds);
-    for (int m = 0; m < n; m++)
-      if (atom->tag[bonds[m].partner] == r.b)
-        mine[q] = rupture_release(bonds[m].N, bonds[m].T, bonds[m].dn, bonds[m].dt);
+    if (const BondBrittle::DiskBond *d = intact_sample(bond, atom->tag, ia, r.b)) mine[q] = rupture_release(d->N, d->T, d->dn, d->dt);
   }
   MPI_Allreduce(mine.data(), all.data(), (int) breaks.size(), MPI_DOUBLE, MPI_SUM, world);
   for (size_t q = 0; q < breaks.size(); q++) {
@@ -682,26 +687,22 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
       const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
       const int k = atom->map(me);
       if (k < 0 || k >= atom->nlocal) continue;
-      const BondBrittle::DiskBond *bonds;
-      const int n = bond->sampled_bonds(k, bonds);
       const int s = state.find(k, other);
-      for (int m = 0; m < n && s >= 0; m++) {
-        const BondBrittle::DiskBond &d = bonds[m];
-        if (tag[d.partner] != other || d.broken) continue;
-        const double l0 = state.l0(k, s), l = l0 + d.dn;
-        // the loads the rupture removes: a broken bond keeps its normal contact in compression
-        const double N = d.dn > 0.0 ? d.N : 0.0;
-        mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]);
-        const ContactLoads L = contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
-        const auto found = kick_of.emplace(k, kicks.size());
-        if (found.second) kicks.push_back({k, (int) (2 * q + end), L.fx, L.fy, L.torque});
-        else {
-          Kick &c = kicks[found.first->second];
-          c.fx += L.fx;
-          c.fy += L.fy;
-          c.torque += L.torque;
-        }
-        break;
+      const BondBrittle::DiskBond *sampled = s >= 0 ? intact_sample(bond, tag, k, other) : nullptr;
+      if (!sampled) continue;
+      const BondBrittle::DiskBond &d = *sampled;
+      const double l0 = state.l0(k, s), l = l0 + d.dn;
+      // the loads the rupture removes: a broken bond keeps its normal contact in compression
+      const double N = d.dn > 0.0 ? d.N : 0.0;
+      mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]);
+      const ContactLoads L = contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
+      const auto found = kick_of.emplace(k, kicks.size());
+      if (found.second) kicks.push_back({k, (int) (2 * q + end), L.fx, L.fy, L.torque});
+      else {
+        Kick &c = kicks[found.first->second];
+        c.fx += L.fx;
+        c.fy += L.fy;
+        c.torque += L.torque;
       }
     }
   double **f = atom->f, **torque = atom->torque;
