@@ -50,7 +50,7 @@ print "dtconv: steps $(step) dt $(dt:%.10g) ruptures $(f_break[2]) peak $(f_peak
 """
 
 
-def hole_deck(factor, perturb_seed, d, every=1, amplitude=1e-9):
+def hole_deck(factor, perturb_seed, d, every=1, amplitude=1e-9, timing="check"):
     """examples/hole/in.hole with its time step (and the check interval) set and the measuring
     lines added"""
     with open(os.path.join(ROOT, "examples", "hole", "in.hole")) as f:
@@ -58,6 +58,9 @@ def hole_deck(factor, perturb_seed, d, every=1, amplitude=1e-9):
     assert "brittle/timestep 0.3\n" in text and "\nrun 1000000" in text and " brittle/break 1 kic" in text
     text = text.replace("brittle/timestep 0.3\n", f"brittle/timestep {factor!r}\n")
     text = text.replace(" brittle/break 1 kic", f" brittle/break {every} kic")
+    if timing != "check":
+        assert " file ruptures.txt" in text
+        text = text.replace(" file ruptures.txt", f" timing {timing} file ruptures.txt", 1)
     if perturb_seed:
         # before the first run: the bonds take the displaced lattice as their reference
         text = text.replace("region top block", f"displace_atoms all random {amplitude * d!r} {amplitude * d!r} 0 "
@@ -113,14 +116,14 @@ def crack_measures(rows, dt, d, r_hole, r_edge):
     return speed, branch
 
 
-def run_hole(factor, d, seed, every=1, amplitude=1e-9):
+def run_hole(factor, d, seed, every=1, amplitude=1e-9, timing="check"):
     with tempfile.TemporaryDirectory() as tmp:
         run_dir = os.path.join(tmp, "a", "b")    # ../../potentials is the repository's
         os.makedirs(run_dir)
         os.symlink(os.path.join(ROOT, "potentials"), os.path.join(tmp, "potentials"))
         deck = os.path.join(run_dir, "in.dtconv")
         with open(deck, "w") as f:
-            f.write(hole_deck(factor, seed, d, every, amplitude))
+            f.write(hole_deck(factor, seed, d, every, amplitude, timing))
         cmd = [LMP, "-log", "none", "-in", deck, "-var", "d", repr(d)]
         t0 = time.time()
         out = subprocess.run(cmd, cwd=run_dir, capture_output=True, text=True)
@@ -133,7 +136,7 @@ def run_hole(factor, d, seed, every=1, amplitude=1e-9):
         res = {vals[i]: float(vals[i + 1]) for i in range(0, len(vals), 2)}
         rows = read_ruptures(os.path.join(run_dir, "ruptures.txt"))
     speed, branch = crack_measures(rows, res["dt"], d, 0.005, 0.06)
-    return dict(scene="hole", d=d, factor=factor, every=every, seed=seed, account=ACCOUNT,
+    return dict(scene="hole", d=d, factor=factor, every=every, timing=timing, seed=seed, account=ACCOUNT,
                 amplitude=amplitude if seed else 0.0, steps=int(res["steps"]), dt=res["dt"],
                 ruptures=int(res["ruptures"]), peak=res["peak"], first=res["first"], work=res["work"],
                 balance=res["balance"], damped=res["damped"], released=res["released"],
@@ -142,16 +145,17 @@ def run_hole(factor, d, seed, every=1, amplitude=1e-9):
                 bonds=sorted([min(a, b), max(a, b)] for _, a, b, _, _ in rows), wall_s=round(wall, 1),
                 command=" ".join(cmd) + f"  (examples/hole/in.hole with brittle/timestep {factor}"
                 + (f", displaced by {amplitude:g} d, seed {seed}" if seed else "")
-                + (f", fix brittle/break every {every}" if every != 1 else "") + ")")
+                + (f", fix brittle/break every {every}" if every != 1 else "")
+                + (f", timing {timing}" if timing != "check" else "") + ")")
 
 
-def run_panel(factor, Ld, seed, transits):
+def run_panel(factor, Ld, seed, transits, timing="check"):
     with tempfile.TemporaryDirectory() as tmp:
         rup = os.path.join(tmp, "ruptures.txt")
         res_file = os.path.join(tmp, "result.json")
         cmd = [LMP, "-log", "none", "-in", os.path.join(ROOT, "examples", "tension-panel", "in.panel"),
                "-var", "Ld", str(Ld), "-var", "transits", str(transits), "-var", "dtfactor", repr(factor),
-               "-var", "stop", "separation",
+               "-var", "stop", "separation", "-var", "timing", timing,
                "-var", "ruptures", rup, "-var", "result", res_file]
         t0 = time.time()
         out = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
@@ -163,7 +167,7 @@ def run_panel(factor, Ld, seed, transits):
             res = json.loads(f.readline())
         rows = read_ruptures(rup)
     steps = [r[0] for r in rows]
-    return dict(scene="panel", Ld=Ld, transits=transits, factor=factor, seed=seed, account=ACCOUNT,
+    return dict(scene="panel", Ld=Ld, transits=transits, factor=factor, timing=timing, seed=seed, account=ACCOUNT,
                 steps=res["steps"],
                 ruptures=len(rows), peak=res["value"], first=res["value_first"],
                 balance=res["energy_balance"], through=res["through"],
@@ -177,7 +181,8 @@ def store(rec):
     os.makedirs(OUT, exist_ok=True)
     with open(RUNS, "a") as f:
         f.write(json.dumps(rec) + "\n")
-    print(f"{rec['scene']} F {rec['factor']} seed {rec['seed']}: {rec['ruptures']} ruptures, peak "
+    print(f"{rec['scene']} F {rec['factor']} timing {rec.get('timing', 'check')} seed {rec['seed']}: "
+          f"{rec['ruptures']} ruptures, peak "
           f"{rec['peak']:.6g}, balance {rec['balance']:+.3e}, {rec['wall_s']} s", flush=True)
 
 
@@ -190,7 +195,7 @@ def load():
     last = {}
     for r in rows:
         last[(r["scene"], r.get("d"), r.get("Ld"), r.get("transits"), r["factor"], r.get("every", 1),
-              r["seed"], amplitude_of(r))] = r
+              r["seed"], amplitude_of(r), r.get("timing", "check"))] = r
     return list(last.values())
 
 
@@ -198,9 +203,9 @@ def cmd_run(args):
     for factor in args.factors:
         for seed in args.seeds:
             if "hole" in args.scenes:
-                store(run_hole(factor, args.d, seed, args.every, args.amplitude))
+                store(run_hole(factor, args.d, seed, args.every, args.amplitude, args.timing))
             if "panel" in args.scenes and seed == 0:
-                store(run_panel(factor, args.Ld, seed, args.transits))
+                store(run_panel(factor, args.Ld, seed, args.transits, args.timing))
     return 0
 
 
@@ -380,6 +385,8 @@ def main():
     r.add_argument("--seeds", type=int, nargs="+", default=[0],
                    help="hole: 0 the deck as shipped, k > 0 the lattice displaced by 1e-9 d (seed k)")
     r.add_argument("--scenes", nargs="+", default=["hole", "panel"])
+    r.add_argument("--timing", choices=["check", "crossing"], default="check",
+                   help="fix brittle/break's timing: a bond breaks at the check, or at its crossing of K_IC")
     sub.add_parser("report")
     args = ap.parse_args()
     return cmd_run(args) if args.what == "run" else cmd_report(args)

@@ -515,3 +515,7 @@ bad_input(pieces_group "-var;cmd;compute p all brittle/pieces groups all nothing
   "ERROR: Compute brittle/pieces: group nothing does not exist")
 bad_input(pieces_line "-var;cmd;compute p all brittle/pieces line 1 2 1 2"
   "ERROR: Compute brittle/pieces: the line's two points coincide")
+
+# timing crossing: the flight speed of a disk after rupture converges at second order in the check interval
+brittle_gtest(test_crossing_time)
+add_test(NAME crossing_time COMMAND test_crossing_time)

@@ -631,7 +631,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
     for (int q = 0; q < npacked; q += PACK) {
       const double *v = &packed[q];
       breaks.push_back({(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6],
-                        (tagint) v[7], v[8], false, {0.0, 0.0, 0.0, 0.0}});
+                        (tagint) v[7], v[8], false, {0.0, 0.0, 0.0, 0.0}, 0.0});
     }
     t.events++;
     update->ntimestep++;

@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "bond_brittle.h"
 #include "brittle_contact_law.h"
+#include "brittle_crossing.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_lattice_factor.h"
 #include "brittle_pair_criterion.h"
@@ -33,7 +34,7 @@ using namespace FixConst;
 using namespace BrittleDEM;
 
 namespace {
-constexpr int PACK = 14;    // doubles per rupture in the all-gather
+constexpr int PACK = 15;    // doubles per rupture in the all-gather
 // pairs track: a bond strain above this at the first setup means a loaded lattice
 constexpr double LOADED_STRAIN = 1.0e-8;
 BondSample sample(const BondBrittle::DiskBond &b)
@@ -53,13 +54,14 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
-       [contact yes|no] [pairs intact|any|tip] [file FILE] [file/mode auto|new|continue]
+       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [timing check|crossing]
+       [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::TIP),
-    file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
-    peratom(nullptr), reference(nullptr), reference_set(false), released_total(0.0), released_before(0.0),
+    timing(AT_CHECK), file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
+    peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), released_total(0.0), released_before(0.0),
     break_step(-1)
 {
   if (narg < 6)
@@ -137,6 +139,12 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
+    } else if (key == "timing") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "check") == 0) timing = AT_CHECK;
+      else if (strcmp(arg[iarg + 1], "crossing") == 0) timing = AT_CROSSING;
+      else error->all(FLERR, "Fix brittle/break: timing must be check or crossing, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "file") {
       need(1);
       file = arg[iarg + 1];
@@ -166,22 +174,24 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = 2;
   peratom_freq = nevery;
-  if (pairs == PairSet::TRACK) {
-    tips.reset(new BrittleTipTrack(lmp, tip_size));
-    restart_peratom = 1;
-  }
+  if (pairs == PairSet::TRACK) tips.reset(new BrittleTipTrack(lmp, tip_size));
+  restart_peratom = (tips || timing == AT_CROSSING) ? 1 : 0;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
-  if (tips) atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) peratom[i][0] = peratom[i][1] = 0.0;
+  if (restart_peratom) atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nmax; i++) {
+    peratom[i][0] = peratom[i][1] = 0.0;
+    if (last_ratios) std::fill(last_ratios[i], last_ratios[i] + CROSSING_COLUMNS, 0.0);
+  }
   for (double &s : stats) s = 0.0;
 }
 
 FixBrittleBreak::~FixBrittleBreak()
 {
   atom->delete_callback(id, Atom::GROW);
-  if (tips) atom->delete_callback(id, Atom::RESTART);
+  if (restart_peratom) atom->delete_callback(id, Atom::RESTART);
   memory->destroy(reference);
+  memory->destroy(last_ratios);
   memory->destroy(kic);
   memory->destroy(kic_eff);
   memory->destroy(peratom);
@@ -427,13 +437,27 @@ void FixBrittleBreak::check(bool allow_break)
   // pairs track: the tips first; the disks near one, and the pairs of a
   // triangle a crack has entered, are theirs (as in brittle/quasistatic)
   if (tips) tips->prepare(this, state, reference);
+  // timing crossing: each bond's ratio now (the largest of the pairs it is in
+  // at the disk) against the last check's gives its crossing time; this
+  // check's are kept unless this step was checked before (a setup after a
+  // restart or a run 0)
+  const bool at_crossing = timing == AT_CROSSING;
+  const bool keep = at_crossing && last_check != update->ntimestep;
+  const bigint since = last_check >= 0 && update->ntimestep > last_check ? update->ntimestep - last_check : 0;
+  const double interval = (double) std::min<bigint>(since, nevery) * update->dt;
+  double now_ratio[MAX_DISK_BONDS], partners[MAX_DISK_BONDS];
   for (int k = 0; k < nlocal; k++) {
     peratom[k][0] = peratom[k][1] = 0.0;
     count_slots(k, counts);
     const BondBrittle::DiskBond *bonds;
     const int n = bond->sampled_bonds(k, bonds);
-    if (!(mask[k] & groupbit) || n < 2) continue;
-    if (tips && tips->near_tip(k)) continue;
+    if (!(mask[k] & groupbit) || n < 2 || (tips && tips->near_tip(k))) {
+      if (keep) keep_ratios(last_ratios[k], partners, now_ratio, 0);
+      continue;
+    }
+    if (at_crossing) std::fill(now_ratio, now_ratio + std::min(n, MAX_DISK_BONDS), -1.0);
+    const size_t first_rupture = mine.size();
+    int rupture_bond[MAX_DISK_BONDS];    // the bond index of this disk's ruptures
 
     auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
     auto sample_of = [&](int q) { return sample(bonds[q]); };
@@ -457,14 +481,30 @@ void FixBrittleBreak::check(bool allow_break)
       constants_of(ci);    // inv_kic of this pair's bond type
       const double ratio = p.K_tt * inv_kic;
       disk_max = std::max(disk_max, ratio);
+      if (at_crossing) {
+        now_ratio[i] = std::max(now_ratio[i], ratio);
+        now_ratio[j] = std::max(now_ratio[j], ratio);
+      }
       if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
         const tagint ta = tag[k], tb = tag[c.partner];
         const double released = rupture_release(c.N, c.T, c.dn, c.dt);
+        rupture_bond[mine.size() - first_rupture] = ci;    // a disk has fewer pairs than MAX_DISK_BONDS
         mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
                         0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
-                        tag[k], tag[o.partner], released, false, {0.0, 0.0, 0.0, 0.0}});
+                        tag[k], tag[o.partner], released, false, {0.0, 0.0, 0.0, 0.0}, 0.0});
       }
     });
+    // the time since each rupture's bond crossed 1, from its ratios now and at the last check
+    if (at_crossing)
+      for (size_t q = first_rupture; q < mine.size(); q++) {
+        const int b = rupture_bond[q - first_rupture];
+        mine[q].late = late_fraction(last_ratio(last_ratios[k], (double) tag[bonds[b].partner]), now_ratio[b]) * interval;
+      }
+    if (keep) {
+      const int nb = std::min(n, MAX_DISK_BONDS);
+      for (int q = 0; q < nb; q++) partners[q] = (double) tag[bonds[q].partner];
+      keep_ratios(last_ratios[k], partners, now_ratio, nb);
+    }
     peratom[k][0] = disk_max;
     counts[2] = std::max(counts[2], disk_max);
   }
@@ -477,6 +517,7 @@ void FixBrittleBreak::check(bool allow_break)
 
   std::vector<Rupture> breaks = allow_break ? gather(mine) : std::vector<Rupture>();
   if (tips) book_tip_advances(breaks);
+  if (at_crossing) take_back_late_impulse(breaks);
   book_half_step(breaks);
   apply(breaks);
   const double nbreak = (double) breaks.size();
@@ -490,6 +531,7 @@ void FixBrittleBreak::check(bool allow_break)
   }
   for (const Rupture &r : breaks) released_total += r.released;
   stats[4] = released_total;
+  if (keep) last_check = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
@@ -504,7 +546,7 @@ void FixBrittleBreak::add_tip_advances(std::vector<Rupture> &mine, double &top, 
     top = std::max(top, ratio);
     if (!allow_break || ratio < 1.0) continue;
     Rupture r{a.a, a.b, ratio, a.K_eq, a.xm, a.ym, a.opposite, 0, 0.0, true,
-              {a.line[0], a.line[1], a.line[2], a.line[3]}};
+              {a.line[0], a.line[1], a.line[2], a.line[3]}, 0.0};
     mine.push_back(r);
   }
 }
@@ -592,7 +634,7 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   for (const Rupture &r : mine)
     send.insert(send.end(), {(double) r.a, (double) r.b, r.ratio, r.K, r.xm, r.ym, (double) r.disk,
                              (double) r.other, r.released, r.tip ? 1.0 : 0.0, r.line[0], r.line[1],
-                             r.line[2], r.line[3]});
+                             r.line[2], r.line[3], r.late});
   const int nsend = (int) send.size();
   std::vector<int> sizes(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&nsend, 1, MPI_INT, sizes.data(), 1, MPI_INT, world);
@@ -607,7 +649,7 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   for (int q = 0; q < total; q += PACK) {
     const double *v = &recv[q];
     Rupture r{(tagint) v[0], (tagint) v[1], v[2], v[3], v[4], v[5], (tagint) v[6], (tagint) v[7], v[8],
-              v[9] != 0.0, {v[10], v[11], v[12], v[13]}};
+              v[9] != 0.0, {v[10], v[11], v[12], v[13]}, v[14]};
     all.push_back(r);
   }
   // by bond, then the largest ratio first, then the smaller disk ID
@@ -619,14 +661,18 @@ std::vector<FixBrittleBreak::Rupture> FixBrittleBreak::gather(const std::vector<
   });
   // one per bond; a tip's line stays with it whichever finding is kept
   // (brittle/quasistatic keeps the line of a tip's exit however it breaks)
+  // and the earliest crossing of any of its findings
   std::vector<Rupture> once;
   for (const Rupture &r : all) {
     if (once.empty() || once.back().a != r.a || once.back().b != r.b) {
       once.push_back(r);
-    } else if (r.tip && !once.back().tip) {
+      continue;
+    }
+    if (r.tip && !once.back().tip) {
       std::copy(r.line, r.line + 4, once.back().line);
       once.back().tip = true;
     }
+    once.back().late = std::max(once.back().late, r.late);
   }
   all.swap(once);
   if (rule == WORST) {
@@ -717,6 +763,68 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
     breaks[q].released -= all[2 * q] + all[2 * q + 1];
 }
 
+/* ----------------------------------------------------------------------
+   timing crossing: a bond found over K_IC a time `late` after its ratio
+   crossed 1 gave its disks the impulse of its elastic loads over that
+   time, and gives them that of the next half kick (velocity Verlet kicks
+   with the forces of this step): late + dt/2 of its loads that the model
+   (rupture at the crossing) does not give. They are taken back from the
+   disks' velocities and spins, here at the check. The kinetic energy this
+   changes was work the bond did after its rupture, so its rupture
+   releases it too (book_half_step then books the half kick as it comes).
+   The owner of each disk books the change in the entry of the disk's
+   first broken bond, so the sums are the same on any decomposition.
+   Positions differ from the model's by O(late^2).
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::take_back_late_impulse(std::vector<Rupture> &breaks)
+{
+  if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
+  const tagint *tag = atom->tag;
+  struct Impulse {
+    int k, entry;
+    double px, py, L;
+  };
+  std::vector<Impulse> impulses;    // per owned disk of the late bonds, in the list's order
+  std::unordered_map<int, size_t> impulse_of;
+  for (size_t q = 0; q < breaks.size(); q++) {
+    for (int end = 0; end < 2; end++) {
+      const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
+      const int k = atom->map(me);
+      if (k < 0 || k >= atom->nlocal) continue;
+      const int s = state.find(k, other);
+      const BondBrittle::DiskBond *sampled = s >= 0 ? intact_sample(bond, tag, k, other) : nullptr;
+      if (!sampled) continue;
+      const BondBrittle::DiskBond &d = *sampled;
+      const double l0 = state.l0(k, s);
+      // the loads the rupture removes (as book_half_step): a compressed bond keeps its normal contact
+      const double N = d.dn > 0.0 ? d.N : 0.0;
+      const ContactLoads L = contact_loads({l0 + d.dn, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
+      const double late = breaks[q].late + 0.5 * update->dt;
+      const auto found = impulse_of.emplace(k, impulses.size());
+      if (found.second) impulses.push_back({k, (int) q, 0.0, 0.0, 0.0});
+      Impulse &p = impulses[found.first->second];
+      p.px -= late * L.fx;
+      p.py -= late * L.fy;
+      p.L -= late * L.torque;
+    }
+  }
+  std::vector<double> mine(breaks.size(), 0.0), all(breaks.size());
+  double **v = atom->v, **omega = atom->omega;
+  for (const Impulse &p : impulses) {
+    const int k = p.k;
+    const double m = atom->rmass[k], inertia = disc_inertia(m, atom->radius[k]);
+    const double dvx = p.px / m, dvy = p.py / m, dw = p.L / inertia;
+    mine[p.entry] += m * (v[k][0] * dvx + v[k][1] * dvy + 0.5 * (dvx * dvx + dvy * dvy)) +
+        inertia * (omega[k][2] * dw + 0.5 * dw * dw);
+    v[k][0] += dvx;
+    v[k][1] += dvy;
+    omega[k][2] += dw;
+  }
+  MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (size_t q = 0; q < breaks.size(); q++) breaks[q].released -= all[q];
+}
+
 /* ---------------------------------------------------------------------- */
 
 double FixBrittleBreak::released_energy() const
@@ -724,9 +832,10 @@ double FixBrittleBreak::released_energy() const
   return update->ntimestep == break_step ? released_before : released_total;
 }
 
-// the released energy continues across restarts, and under pairs track
-// whether the reference is set and the tips' lines: released, then the
-// count of the doubles that follow (earlier versions wrote released only)
+// the released energy continues across restarts, under pairs track whether
+// the reference is set and the tips' lines, under timing crossing the step
+// of the last check: released, then the count of the doubles that follow
+// (earlier versions wrote released only)
 // (called on every rank; only rank 0 holds the file)
 void FixBrittleBreak::write_restart(FILE *fp)
 {
@@ -736,8 +845,9 @@ void FixBrittleBreak::write_restart(FILE *fp)
     v.push_back(reference_set ? 1.0 : 0.0);
     v.push_back((double) (lines.size() / 6));
     v.insert(v.end(), lines.begin(), lines.end());
-    v[1] = (double) (v.size() - 2);
   }
+  if (timing == AT_CROSSING) v.push_back((double) last_check);
+  v[1] = (double) (v.size() - 2);
   if (comm->me != 0) return;
   const int size = (int) (v.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
@@ -751,18 +861,28 @@ void FixBrittleBreak::restart(char *buf)
   std::memcpy(v, buf, sizeof(double));
   released_total = v[0];
   stats[4] = released_total;
-  if (!tips) return;
   std::memcpy(v, buf, 2 * sizeof(double));
-  if (v[1] < 2.0)
-    error->all(FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
-                      "positions, tip lines): it was written with another pairs setting");
-  std::memcpy(v, buf, 4 * sizeof(double));
-  reference_set = v[2] != 0.0;
-  const int nlines = (int) v[3];
-  if (v[1] != 2.0 + 6.0 * nlines) error->all(FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
-  std::vector<double> lines(6 * (size_t) nlines);
-  std::memcpy(lines.data(), buf + 4 * sizeof(double), lines.size() * sizeof(double));
-  tips->restore_lines(lines.data(), nlines);
+  const int count = (int) v[1];    // 0 in files of earlier versions
+  int track = 0;                   // doubles of the pairs track state
+  if (tips) {
+    if (count < 2)
+      error->all(FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
+                        "positions, tip lines): it was written with another pairs setting");
+    std::memcpy(v, buf, 4 * sizeof(double));
+    reference_set = v[2] != 0.0;
+    const int nlines = (int) v[3];
+    track = 2 + 6 * nlines;
+    if (count < track) error->all(FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
+    std::vector<double> lines(6 * (size_t) nlines);
+    std::memcpy(lines.data(), buf + 4 * sizeof(double), lines.size() * sizeof(double));
+    tips->restore_lines(lines.data(), nlines);
+  }
+  // timing crossing: the last check's step, if the file has it (else the
+  // first check has no crossing to interpolate)
+  if (timing == AT_CROSSING && count == track + 1) {
+    std::memcpy(v, buf + (2 + track) * sizeof(double), sizeof(double));
+    last_check = (bigint) v[0];
+  }
 }
 
 double FixBrittleBreak::compute_vector(int n)
@@ -775,6 +895,7 @@ void FixBrittleBreak::grow_arrays(int nmax)
   memory->grow(peratom, nmax, 2, "brittle/break:peratom");
   array_atom = peratom;
   if (tips) memory->grow(reference, nmax, 2, "brittle/break:reference");
+  if (timing == AT_CROSSING) memory->grow(last_ratios, nmax, CROSSING_COLUMNS, "brittle/break:last_ratios");
 }
 
 void FixBrittleBreak::copy_arrays(int i, int j, int)
@@ -785,50 +906,80 @@ void FixBrittleBreak::copy_arrays(int i, int j, int)
     reference[j][0] = reference[i][0];
     reference[j][1] = reference[i][1];
   }
+  if (last_ratios) std::copy(last_ratios[i], last_ratios[i] + CROSSING_COLUMNS, last_ratios[j]);
 }
 
-// the reference positions (pairs track) travel with their atoms
+// the reference positions (pairs track) and the last ratios (timing
+// crossing) travel with their atoms, in that order
 int FixBrittleBreak::pack_exchange(int i, double *buf)
 {
-  if (!tips) return 0;
-  buf[0] = reference[i][0];
-  buf[1] = reference[i][1];
-  return 2;
+  int m = 0;
+  if (tips) {
+    buf[m++] = reference[i][0];
+    buf[m++] = reference[i][1];
+  }
+  if (last_ratios)
+    for (int q = 0; q < CROSSING_COLUMNS; q++) buf[m++] = last_ratios[i][q];
+  return m;
 }
 
 int FixBrittleBreak::unpack_exchange(int i, double *buf)
 {
-  if (!tips) return 0;
-  reference[i][0] = buf[0];
-  reference[i][1] = buf[1];
-  return 2;
+  int m = 0;
+  if (tips) {
+    reference[i][0] = buf[m++];
+    reference[i][1] = buf[m++];
+  }
+  if (last_ratios)
+    for (int q = 0; q < CROSSING_COLUMNS; q++) last_ratios[i][q] = buf[m++];
+  return m;
+}
+
+int FixBrittleBreak::peratom_restart_size() const
+{
+  return 1 + (tips ? 2 : 0) + (last_ratios ? CROSSING_COLUMNS : 0);
 }
 
 int FixBrittleBreak::pack_restart(int i, double *buf)
 {
-  buf[0] = 3;
-  buf[1] = reference[i][0];
-  buf[2] = reference[i][1];
-  return 3;
+  int m = 0;
+  buf[m++] = peratom_restart_size();
+  if (tips) {
+    buf[m++] = reference[i][0];
+    buf[m++] = reference[i][1];
+  }
+  if (last_ratios)
+    for (int q = 0; q < CROSSING_COLUMNS; q++) buf[m++] = last_ratios[i][q];
+  return m;
 }
 
+// a file of another setting (e.g. pairs track without timing crossing)
+// holds what it held: the rest starts empty
 void FixBrittleBreak::unpack_restart(int i, int nth)
 {
   double **extra = atom->extra;
   int m = 0;
   for (int q = 0; q < nth; q++) m += static_cast<int>(extra[i][m]);
-  reference[i][0] = extra[i][m + 1];
-  reference[i][1] = extra[i][m + 2];
+  const int size = static_cast<int>(extra[i][m]);
+  int r = m + 1;
+  if (tips && size >= 3) {
+    reference[i][0] = extra[i][r++];
+    reference[i][1] = extra[i][r++];
+  }
+  if (last_ratios) {
+    const bool kept = size - (r - m) >= CROSSING_COLUMNS;
+    for (int q = 0; q < CROSSING_COLUMNS; q++) last_ratios[i][q] = kept ? extra[i][r + q] : 0.0;
+  }
 }
 
 int FixBrittleBreak::size_restart(int)
 {
-  return 3;
+  return peratom_restart_size();
 }
 
 int FixBrittleBreak::maxsize_restart()
 {
-  return 3;
+  return peratom_restart_size();
 }
 
 int FixBrittleBreak::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
@@ -843,5 +994,5 @@ void FixBrittleBreak::unpack_forward_comm(int n, int first, double *buf)
 
 double FixBrittleBreak::memory_usage()
 {
-  return (tips ? 4.0 : 2.0) * atom->nmax * sizeof(double);
+  return (2.0 + (tips ? 2.0 : 0.0) + (last_ratios ? CROSSING_COLUMNS : 0.0)) * atom->nmax * sizeof(double);
 }

@@ -59,6 +59,7 @@ class FixBrittleBreak : public Fix {
     // they would stop brace initialisation; members left out are zero)
     bool tip;             // a crack tip's advance (pairs track): disk is the tip's third disk, other 0
     double line[4];       // its ideal line (BrittleTipTrack::Advance)
+    double late;          // timing crossing: time since the ratio crossed 1 (0 under timing check)
   };
   // elastic energy released by the ruptures so far (the same on all ranks).
   // The bond energy of a step is tallied before that step's check, so the
@@ -89,6 +90,7 @@ class FixBrittleBreak : public Fix {
  private:
   enum Rule { ALL, WORST };
   enum FileMode { FILE_AUTO, FILE_NEW, FILE_CONTINUE };
+  enum Timing { AT_CHECK, AT_CROSSING };
   double *kic;           // K_IC per bond type
   double *kic_eff;       // alpha K_IC per bond type, the criterion's threshold
   double factor_value;   // lattice_factor VALUE; 1: none; 0: auto (alpha of each type's nu)
@@ -96,6 +98,7 @@ class FixBrittleBreak : public Fix {
   int contact;
   BrittleDEM::PairSet pairs;    // the pairs evaluated (keyword pairs)
   BrittleDEM::TipDomainSize tip_size;    // keyword tip_domain
+  Timing timing;          // keyword timing: a bond breaks at the check, or at its crossing of K_IC
   FileMode file_mode;
   bool restarted;         // the fix's state came from a restart file
   bool lattice_checked;   // warn_about_lattice() has run
@@ -109,6 +112,9 @@ class FixBrittleBreak : public Fix {
   std::unique_ptr<class BrittleTipTrack> tips;
   double **reference;
   bool reference_set;
+  // timing crossing: each disk's bond ratios at the last check (brittle_crossing.h) and its step
+  double **last_ratios;
+  bigint last_check;
   double stats[5];       // intact, broken, broken in the last check, max K_tt/K_IC, released
   double released_total;
   double released_before;    // released_total before the check of break_step
@@ -121,6 +127,8 @@ class FixBrittleBreak : public Fix {
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
   void book_half_step(std::vector<Rupture> &breaks);
+  void take_back_late_impulse(std::vector<Rupture> &breaks);
+  int peratom_restart_size() const;
   void open_record();
   void count_slots(int k, double *counts);
   bool broken_now(int k, tagint partner) const;
