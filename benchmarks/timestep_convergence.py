@@ -301,7 +301,7 @@ def cmd_report(args):
         if not rs:
             continue
         key = lambda r: (r.get("d"), r.get("Ld"), r.get("transits", 40 if scene == "panel" else None),    # noqa: E731
-                         r.get("every", 1))
+                         r.get("every", 1), r.get("timing", "check"))
         groups = sorted({key(r) for r in rs}, key=str)
         for g in groups:
             grp = [r for r in rs if key(r) == g]
@@ -312,6 +312,7 @@ def cmd_report(args):
             title = (f"Hole plate, examples/hole/in.hole, d = {g[0] * 1e3:g} mm"
                      + (f", fix brittle/break every {g[3]} steps" if g[3] != 1 else "") if scene == "hole"
                      else f"Tension panel (mt), examples/tension-panel/in.panel, L/d {g[1]}, {g[2]:g} transits, stop separation")
+            title += f", timing {g[4]}"
             L += [f"### {title}", "",
                   "| F | seed | steps | ruptures | peak | first rupture | balance | shared | speed | "
                   "branch right | branch left | wall s |", "|" + "---|" * 12]

@@ -234,6 +234,9 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
   set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME restart_continues_the_run_crossing
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} crossing)
+  set_tests_properties(restart_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
   # pairs track in a run against the exact solver, and on 2 ranks
   add_test(NAME tip_track_in_a_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_tip_track_dynamic.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})

@@ -16,6 +16,9 @@ With "track" the deck's fix brittle/break uses pairs track (crack tips by
 the interaction integral, brittle_tip_track.h): its reference positions
 and tip lines must come back from the restart file, damped only.
 
+With "crossing" it uses timing crossing: each disk's bond ratios at the
+last check and that check's step must come back from the restart file.
+
 With "data" the run is split by write_data / read_data instead (the data
 file carries the lattice state, velocities, spins and the last step's
 forces; the deck sets the step again with reset_timestep). read_data
@@ -35,6 +38,7 @@ import numpy as np
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
 via_data = len(sys.argv) > 4 and sys.argv[4] == "data"
 track = len(sys.argv) > 4 and sys.argv[4] == "track"
+crossing = len(sys.argv) > 4 and sys.argv[4] == "crossing"
 deck = os.path.join(src, "tests", "decks", "in.checkpoint")
 failures = []
 
@@ -49,7 +53,7 @@ def run(d, ranks, *pairs):
     cmd = [lmp, "-in", deck, "-log", "none", "-screen", "none"]
     if ranks > 1:
         cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
-    for k, v in pairs + ((("pairs", "track"),) if track else ()):
+    for k, v in pairs + ((("pairs", "track"),) if track else ()) + ((("timing", "crossing"),) if crossing else ()):
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
     if p.returncode != 0:

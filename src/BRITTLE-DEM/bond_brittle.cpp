@@ -239,6 +239,12 @@ void BondBrittle::book_dissipation()
   booked_step = update->ntimestep;
 }
 
+void BondBrittle::refresh_damper_power()
+{
+  if (!accounting || !any_damping || booked_step != update->ntimestep) return;
+  damper_power = full_step_damper_power();
+}
+
 
 BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owner, int s) const
 {

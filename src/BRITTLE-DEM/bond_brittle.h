@@ -127,6 +127,10 @@ class BondBrittle : public Bond {
   // BRITTLE/DISSIPATION: start_dissipation at a run's setup,
   // book_dissipation at the end of each step; on every rank)
   void request_energy_accounting() { accounting = 1; }
+  // the velocities of the step just booked changed (fix brittle/break
+  // timing crossing): the next step's trapezoid starts from the dampers'
+  // power at the new ones (on every rank)
+  void refresh_damper_power();
   double dissipated_energy() const { return dissipated; }
   void start_dissipation();
   void book_dissipation();

@@ -771,7 +771,8 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
    (rupture at the crossing) does not give. They are taken back from the
    disks' velocities and spins, here at the check. The kinetic energy this
    changes was work the bond did after its rupture, so its rupture
-   releases it too (book_half_step then books the half kick as it comes).
+   releases it too (book_half_step then books the half kick as it comes,
+   and the dampers' account their power at the new velocities).
    The owner of each disk books the change in the entry of the disk's
    first broken bond, so the sums are the same on any decomposition.
    Positions differ from the model's by O(late^2).
@@ -823,6 +824,8 @@ void FixBrittleBreak::take_back_late_impulse(std::vector<Rupture> &breaks)
   }
   MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
   for (size_t q = 0; q < breaks.size(); q++) breaks[q].released -= all[q];
+  // the dampers' kick after the check starts from the new velocities
+  bond->refresh_damper_power();
 }
 
 /* ---------------------------------------------------------------------- */
