@@ -30,7 +30,7 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LMP = os.path.join(ROOT, "build", "lmp_brittle")
+LMP = os.environ.get("BRITTLE_LMP", os.path.join(ROOT, "build", "lmp_brittle"))    # BRITTLE_LMP: another build
 OUT = os.path.join(ROOT, "benchmarks", "results", "timestep")
 RUNS = os.path.join(OUT, "runs.jsonl")
 

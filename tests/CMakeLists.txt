@@ -176,6 +176,9 @@ bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both"
 bad_input(break_tip_domain "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_domain 3 2"
   "ERROR: Fix brittle/break: tip_domain needs 0 < r_in < r_out \\(in disk diameters\\), got 3 2")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
+bad_input(break_timing "-var;fixbreak;fix b all brittle/break 1 kic 1 timing soon" "ERROR: Fix brittle/break: timing must be auto, crossing or check, got soon")
+bad_input(break_timing_worst "-var;fixbreak;fix b all brittle/break 1 kic 1 rule worst timing crossing"
+  "ERROR: Fix brittle/break: timing crossing needs rule all \\(rule worst breaks one bond per check, however long ago the others crossed K_IC\\): use timing check")
 bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
 # lattices the criterion cannot serve are named at setup (issue 13, item 11)

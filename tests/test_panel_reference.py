@@ -32,7 +32,9 @@ failed = 0
 for name in names:
     with tempfile.TemporaryDirectory() as tmp:
         ruptures = os.path.join(tmp, "ruptures")
-        cmd = [lmp, "-in", "in.panel", "-log", "none", "-var", "Ld", "22", "-var", "ruptures", ruptures]
+        # timing check: the records were made before timing crossing existed
+        cmd = [lmp, "-in", "in.panel", "-log", "none", "-var", "Ld", "22", "-var", "ruptures", ruptures,
+               "-var", "timing", "check"]
         for k, v in CASES[name].items():
             cmd += ["-var", k, v]
         run = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True)

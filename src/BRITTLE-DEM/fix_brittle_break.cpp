@@ -54,13 +54,13 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
-       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [timing check|crossing]
+       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [timing auto|crossing|check]
        [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::TIP),
-    timing(AT_CHECK), file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
+    timing(TIMING_UNSET), file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
     peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), released_total(0.0), released_before(0.0),
     break_step(-1)
 {
@@ -143,7 +143,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       if (strcmp(arg[iarg + 1], "check") == 0) timing = AT_CHECK;
       else if (strcmp(arg[iarg + 1], "crossing") == 0) timing = AT_CROSSING;
-      else error->all(FLERR, "Fix brittle/break: timing must be check or crossing, got {}", arg[iarg + 1]);
+      else if (strcmp(arg[iarg + 1], "auto") == 0) timing = TIMING_UNSET;
+      else error->all(FLERR, "Fix brittle/break: timing must be auto, crossing or check, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "file") {
       need(1);
@@ -164,6 +165,12 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   for (int t = 1; t <= ntypes; t++)
     if (kic[t] <= 0.0)
       error->all(FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
+  // rule worst breaks one bond per check, whenever the others crossed: it
+  // keeps the check's timing
+  if (timing == TIMING_UNSET) timing = rule == ALL ? AT_CROSSING : AT_CHECK;
+  if (timing == AT_CROSSING && rule == WORST)
+    error->all(FLERR, "Fix brittle/break: timing crossing needs rule all (rule worst breaks one bond per "
+                      "check, however long ago the others crossed K_IC): use timing check");
 
   if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
@@ -416,6 +423,55 @@ void FixBrittleBreak::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
+   the pairs of owned disk k, its n sampled bonds: their largest ratio;
+   the bonds over the limit (allow_break) go to mine, and, if now is
+   given, each bond's largest ratio of the pairs it is in to now[]
+------------------------------------------------------------------------- */
+
+double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, int n, bool allow_break,
+                                   std::vector<Rupture> &mine, double *now, PairCache &cache)
+{
+  const tagint *tag = atom->tag;
+  double **x = atom->x;
+  auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
+  auto sample_of = [&](int q) { return sample(bonds[q]); };
+  const double d = 2.0 * atom->radius[k];
+  // the pair constants of the last disk diameter and bond type, reused while they hold
+  auto constants_of = [&](int ci) -> const PairConstants & {
+    const BondBrittle::DiskBond &c = bonds[ci];
+    if (c.type != cache.type || c.h != cache.h || d != cache.d) {
+      cache.constants = pair_constants(d, c.h, bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
+      cache.inv_kic = 1.0 / kic_eff[c.type];
+      cache.type = c.type;
+      cache.h = c.h;
+      cache.d = d;
+    }
+    return cache.constants;
+  };
+  double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
+  for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
+                                                                            const PairStress &p) {
+    if (tips && tips->entered(k, bonds[i].partner, bonds[j].partner)) return;
+    const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
+    constants_of(ci);    // inv_kic of this pair's bond type
+    const double ratio = p.K_tt * cache.inv_kic;
+    disk_max = std::max(disk_max, ratio);
+    if (now) {
+      now[i] = std::max(now[i], ratio);
+      now[j] = std::max(now[j], ratio);
+    }
+    if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
+      const tagint ta = tag[k], tb = tag[c.partner];
+      const double released = rupture_release(c.N, c.T, c.dn, c.dt);
+      mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
+                      0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
+                      tag[k], tag[o.partner], released, false, {0.0, 0.0, 0.0, 0.0}, 0.0});
+    }
+  });
+  return disk_max;
+}
+
+/* ----------------------------------------------------------------------
    evaluate every pair of adjacent intact bonds of every disk in the group
 ------------------------------------------------------------------------- */
 
@@ -424,15 +480,10 @@ void FixBrittleBreak::check(bool allow_break)
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
-  double **x = atom->x;
-  const double *radius = atom->radius;
 
   state.bind(lmp);
   std::vector<Rupture> mine;
-  // the pair constants of the last disk diameter and bond type, reused while they hold
-  PairConstants constants{};
-  double inv_kic = 0.0, cached_h = -1.0, cached_d = -1.0;
-  int cached_type = -1;
+  PairCache cache;
   double counts[3] = {0.0, 0.0, 0.0};    // intact, broken, max ratio
   // pairs track: the tips first; the disks near one, and the pairs of a
   // triangle a crack has entered, are theirs (as in brittle/quasistatic)
@@ -455,55 +506,20 @@ void FixBrittleBreak::check(bool allow_break)
       if (keep) keep_ratios(last_ratios[k], partners, now_ratio, 0);
       continue;
     }
-    if (at_crossing) std::fill(now_ratio, now_ratio + std::min(n, MAX_DISK_BONDS), -1.0);
+    const int nb = std::min(n, MAX_DISK_BONDS);
+    if (at_crossing) std::fill(now_ratio, now_ratio + nb, -1.0);
     const size_t first_rupture = mine.size();
-    int rupture_bond[MAX_DISK_BONDS];    // the bond index of this disk's ruptures
-
-    auto tag_of = [&](int q) { return tag[bonds[q].partner]; };
-    auto sample_of = [&](int q) { return sample(bonds[q]); };
-    const double d = 2.0 * radius[k];
-    auto constants_of = [&](int ci) -> const PairConstants & {
-      const BondBrittle::DiskBond &c = bonds[ci];
-      if (c.type != cached_type || c.h != cached_h || d != cached_d) {
-        constants = pair_constants(d, c.h, bond->youngs_modulus(c.type), bond->poisson_ratio(c.type));
-        inv_kic = 1.0 / kic_eff[c.type];
-        cached_type = c.type;
-        cached_h = c.h;
-        cached_d = d;
-      }
-      return constants;
-    };
-    double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
-    for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
-                                                                              const PairStress &p) {
-      if (tips && tips->entered(k, bonds[i].partner, bonds[j].partner)) return;
-      const BondBrittle::DiskBond &c = bonds[ci], &o = bonds[oi];
-      constants_of(ci);    // inv_kic of this pair's bond type
-      const double ratio = p.K_tt * inv_kic;
-      disk_max = std::max(disk_max, ratio);
-      if (at_crossing) {
-        now_ratio[i] = std::max(now_ratio[i], ratio);
-        now_ratio[j] = std::max(now_ratio[j], ratio);
-      }
-      if (allow_break && ratio >= 1.0 && !broken_now(k, tag[c.partner])) {
-        const tagint ta = tag[k], tb = tag[c.partner];
-        const double released = rupture_release(c.N, c.T, c.dn, c.dt);
-        rupture_bond[mine.size() - first_rupture] = ci;    // a disk has fewer pairs than MAX_DISK_BONDS
-        mine.push_back({std::min(ta, tb), std::max(ta, tb), ratio, p.K_tt,
-                        0.5 * (x[k][0] + x[c.partner][0]), 0.5 * (x[k][1] + x[c.partner][1]),
-                        tag[k], tag[o.partner], released, false, {0.0, 0.0, 0.0, 0.0}, 0.0});
-      }
-    });
-    // the time since each rupture's bond crossed 1, from its ratios now and at the last check
-    if (at_crossing)
+    const double disk_max = check_disk(k, bonds, n, allow_break, mine, at_crossing ? now_ratio : nullptr, cache);
+    if (at_crossing) {
+      // the time since each rupture's bond crossed 1, from its ratios now and at the last check
       for (size_t q = first_rupture; q < mine.size(); q++) {
-        const int b = rupture_bond[q - first_rupture];
-        mine[q].late = late_fraction(last_ratio(last_ratios[k], (double) tag[bonds[b].partner]), now_ratio[b]) * interval;
+        const tagint partner = mine[q].a == tag[k] ? mine[q].b : mine[q].a;
+        int b = 0;
+        while (b < nb && tag[bonds[b].partner] != partner) b++;
+        if (b < nb) mine[q].late = late_fraction(last_ratio(last_ratios[k], (double) partner), now_ratio[b]) * interval;
       }
-    if (keep) {
-      const int nb = std::min(n, MAX_DISK_BONDS);
       for (int q = 0; q < nb; q++) partners[q] = (double) tag[bonds[q].partner];
-      keep_ratios(last_ratios[k], partners, now_ratio, nb);
+      if (keep) keep_ratios(last_ratios[k], partners, now_ratio, nb);
     }
     peratom[k][0] = disk_max;
     counts[2] = std::max(counts[2], disk_max);

@@ -14,6 +14,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #ifndef LMP_FIX_BRITTLE_BREAK_H
 #define LMP_FIX_BRITTLE_BREAK_H
 
+#include "bond_brittle.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_state.h"
 #include "brittle_tip_rule.h"
@@ -90,7 +91,7 @@ class FixBrittleBreak : public Fix {
  private:
   enum Rule { ALL, WORST };
   enum FileMode { FILE_AUTO, FILE_NEW, FILE_CONTINUE };
-  enum Timing { AT_CHECK, AT_CROSSING };
+  enum Timing { TIMING_UNSET, AT_CHECK, AT_CROSSING };
   double *kic;           // K_IC per bond type
   double *kic_eff;       // alpha K_IC per bond type, the criterion's threshold
   double factor_value;   // lattice_factor VALUE; 1: none; 0: auto (alpha of each type's nu)
@@ -104,7 +105,7 @@ class FixBrittleBreak : public Fix {
   bool lattice_checked;   // warn_about_lattice() has run
   std::string record_path;
   FILE *record;
-  class BondBrittle *bond;
+  BondBrittle *bond;
   BrittleState state;
   double **peratom;      // max K_tt/K_IC of the disk's pairs, damage fraction
   // pairs track in a run: the tips (brittle_tip_track.h) and every disk's
@@ -120,7 +121,15 @@ class FixBrittleBreak : public Fix {
   double released_before;    // released_total before the check of break_step
   bigint break_step;
 
+  // the pair constants of the last disk diameter and bond type a check used
+  struct PairCache {
+    BrittleDEM::PairConstants constants{};
+    double inv_kic = 0.0, h = -1.0, d = -1.0;
+    int type = -1;
+  };
   void check(bool allow_break);
+  double check_disk(int k, const BondBrittle::DiskBond *bonds, int n, bool allow_break,
+                    std::vector<Rupture> &mine, double *now, PairCache &cache);
   void add_tip_advances(std::vector<Rupture> &mine, double &top, bool allow_break);
   void book_tip_advances(std::vector<Rupture> &breaks);
   void set_reference();
