@@ -10,6 +10,7 @@
 #include "brittle_timestep.h"
 #include "comm.h"
 #include "domain.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "fix_brittle_continue.h"
 #include "fix_brittle_dissipation.h"
@@ -36,7 +37,7 @@ BondBrittle::BondBrittle(LAMMPS *lmp) :
     sample_stride(0), sample_view_next(0), slot_cache_build(-1), damper_memo{-1, 0.0, 0.0, 0.0, 0.0}
 {
   writedata = 1;
-  reinitflag = 0;
+  BrittleHost::no_reinit(this);
 }
 
 BondBrittle::~BondBrittle()
@@ -353,7 +354,7 @@ int BondBrittle::disk_bonds(int k, DiskBond *out, int maxbonds)
     const int s = state.find(k, p);
     if (s < 0) continue;    // not computed yet: no reference state
     const int idx = atom->map(p);
-    if (idx < 0) error->one(FLERR, "Bond brittle: bond atom {} of atom {} is missing", p, tag[k]);
+    if (idx < 0) BrittleHost::one(error, FLERR, "Bond brittle: bond atom {} of atom {} is missing", p, tag[k]);
     const int b = domain->closest_image(k, idx);
     const bool k_first = tag[k] < tag[b];
     const BondResponse r = k_first ? response(type, k, b, k, s) : response(type, b, k, k, s);
@@ -405,11 +406,11 @@ int BondBrittle::state_slot(int i, int j)
   const double l0 = std::sqrt(rx * rx + ry * ry);
   const double a0 = std::atan2(ry, rx) - 0.5 * (state.theta(a) + state.theta(b));
   if (l0 <= 0.0)
-    error->one(FLERR, "Bond brittle: atoms {} and {} coincide, no reference state", tag[a], tag[b]);
+    BrittleHost::one(error, FLERR, "Bond brittle: atoms {} and {} coincide, no reference state", tag[a], tag[b]);
 
   const int si = state.add(i, tag[j], l0, a0);
   if (si < 0)
-    error->one(FLERR, "Bond brittle: atom {} has more than {} bonds", tag[i], state.nslots);
+    BrittleHost::one(error, FLERR, "Bond brittle: atom {} has more than {} bonds", tag[i], state.nslots);
   if (j < atom->nlocal && state.find(j, tag[i]) < 0) state.add(j, tag[i], l0, a0);
   return si;
 }
@@ -517,26 +518,26 @@ void BondBrittle::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
-    if (iarg + 2 > narg) error->all(FLERR, "Bond style brittle: keyword {} needs a value", arg[iarg]);
+    if (iarg + 2 > narg) BrittleHost::all(error, FLERR, "Bond style brittle: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "slots") == 0) {
       const bigint n = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
       if (n < 1 || n > BrittleState::MAX_SLOTS)
-        error->all(FLERR, "Bond style brittle: slots = {} must be in [1, {}]", arg[iarg + 1],
+        BrittleHost::all(error, FLERR, "Bond style brittle: slots = {} must be in [1, {}]", arg[iarg + 1],
                    BrittleState::MAX_SLOTS);
       nslots = (int) n;
     } else if (strcmp(arg[iarg], "guard") == 0) {
       guard = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(guard >= 0.0 && guard <= 1.0))
-        error->all(FLERR, "Bond style brittle: guard = {} must be in [0, 1] (a fraction of the "
+        BrittleHost::all(error, FLERR, "Bond style brittle: guard = {} must be in [0, 1] (a fraction of the "
                           "critical time step; 0 turns the warning off)", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "critical") == 0) {
       if (strcmp(arg[iarg + 1], "error") == 0) overstep_error = 1;
       else if (strcmp(arg[iarg + 1], "warn") == 0) overstep_error = 0;
       else
-        error->all(FLERR, "Bond style brittle: critical must be error or warn, got {}",
+        BrittleHost::all(error, FLERR, "Bond style brittle: critical must be error or warn, got {}",
                    arg[iarg + 1]);
     } else
-      error->all(FLERR, "Bond style brittle: unknown keyword {}", arg[iarg]);
+      BrittleHost::all(error, FLERR, "Bond style brittle: unknown keyword {}", arg[iarg]);
     iarg += 2;
   }
   // the state may have to receive a data file section: create it now,
@@ -551,7 +552,7 @@ void BondBrittle::settings(int narg, char **arg)
 void BondBrittle::coeff(int narg, char **arg)
 {
   if (narg < 3)
-    error->all(FLERR, "Bond coeff brittle: expected 'bond_coeff N E nu [h H] [damp Z]'");
+    BrittleHost::all(error, FLERR, "Bond coeff brittle: expected 'bond_coeff N E nu [h H] [damp Z]'");
   if (!allocated) allocate();
 
   int ilo, ihi;
@@ -561,9 +562,9 @@ void BondBrittle::coeff(int narg, char **arg)
   const double nu = utils::numeric(FLERR, arg[2], false, lmp);
   double h = 0.0, zeta = 0.0;
   if (!(E > 0.0) || !std::isfinite(E))
-    error->all(FLERR, "Bond coeff brittle: E = {} must be finite and > 0", arg[1]);
+    BrittleHost::all(error, FLERR, "Bond coeff brittle: E = {} must be finite and > 0", arg[1]);
   if (!poisson_ratio_representable(nu))
-    error->all(FLERR,
+    BrittleHost::all(error, FLERR, 
                "Bond coeff brittle: nu = {} is outside (-1, 1/3], the range a hexagonal "
                "disk lattice can represent in plane stress (kt = kn (1 - 3 nu)/(1 + nu) "
                "must be >= 0 and finite)",
@@ -571,25 +572,25 @@ void BondBrittle::coeff(int narg, char **arg)
 
   int iarg = 3;
   while (iarg < narg) {
-    if (iarg + 2 > narg) error->all(FLERR, "Bond coeff brittle: keyword {} needs a value", arg[iarg]);
+    if (iarg + 2 > narg) BrittleHost::all(error, FLERR, "Bond coeff brittle: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "h") == 0) {
       h = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(h > 0.0) || !std::isfinite(h))
-        error->all(FLERR, "Bond coeff brittle: thickness h = {} must be finite and > 0", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Bond coeff brittle: thickness h = {} must be finite and > 0", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "damp") == 0) {
       zeta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(zeta >= 0.0) || !std::isfinite(zeta))
-        error->all(FLERR, "Bond coeff brittle: damp = {} must be finite and >= 0 (fraction of "
+        BrittleHost::all(error, FLERR, "Bond coeff brittle: damp = {} must be finite and >= 0 (fraction of "
                           "critical)", arg[iarg + 1]);
     } else
-      error->all(FLERR, "Bond coeff brittle: unknown keyword {}", arg[iarg]);
+      BrittleHost::all(error, FLERR, "Bond coeff brittle: unknown keyword {}", arg[iarg]);
     iarg += 2;
   }
 
   // kn = E h / (sqrt3 (1 - nu)) must be a number too (h defaults to l0)
   const ContactStiffness k = hex_lattice_stiffness(E, nu, h > 0.0 ? h : 1.0);
   if (!std::isfinite(k.kn) || !std::isfinite(k.kt))
-    error->all(FLERR, "Bond coeff brittle: E = {} and nu = {} give a contact stiffness kn = {} "
+    BrittleHost::all(error, FLERR, "Bond coeff brittle: E = {} and nu = {} give a contact stiffness kn = {} "
                       "that is not finite", arg[1], arg[2], k.kn);
   for (int t = ilo; t <= ihi; t++) {
     youngs[t] = E;
@@ -606,13 +607,13 @@ void BondBrittle::coeff(int narg, char **arg)
 void BondBrittle::init_style()
 {
   if (domain->dimension != 2)
-    error->all(FLERR, "Bond style brittle is a 2D model: it requires 'dimension 2'");
+    BrittleHost::all(error, FLERR, "Bond style brittle is a 2D model: it requires 'dimension 2'");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
+    BrittleHost::all(error, FLERR, 
                "Bond style brittle requires atom attributes radius, rmass, omega and torque: "
                "use atom_style hybrid sphere bond");
   if (force->newton_bond)
-    error->all(FLERR,
+    BrittleHost::all(error, FLERR, 
                "Bond style brittle requires newton_bond off, so each atom holds all its bonds: "
                "use 'newton on off' or 'newton off' before the box is created");
 
@@ -620,7 +621,7 @@ void BondBrittle::init_style()
   for (int t = 1; t <= atom->nbondtypes; t++)
     if (damping[t] > 0.0) any_damping = 1;
   if (any_damping && !comm->ghost_velocity)
-    error->all(FLERR, "Bond style brittle with damp > 0 requires ghost velocities: "
+    BrittleHost::all(error, FLERR, "Bond style brittle with damp > 0 requires ghost velocities: "
                       "use 'comm_modify vel yes'");
 
   restore_state();
@@ -629,14 +630,14 @@ void BondBrittle::init_style()
   if (ifix >= 0) dynamic_cast<FixBrittleRotation *>(modify->fix[ifix])->rekey_state();
   check_state_rows();
   if (ifix < 0) {
-    modify->add_fix(fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
+    BrittleHost::add_fix(modify, fmt::format("{} all BRITTLE/ROTATION", FixBrittleRotation::FIX_ID));
     ifix = modify->find_fix(FixBrittleRotation::FIX_ID);
   }
   if (modify->find_fix(FixBrittleDissipation::FIX_ID) < 0)
-    modify->add_fix(fmt::format("{} all BRITTLE/DISSIPATION", FixBrittleDissipation::FIX_ID));
+    BrittleHost::add_fix(modify, fmt::format("{} all BRITTLE/DISSIPATION", FixBrittleDissipation::FIX_ID));
   // after the user's fixes (and the rotation fix), so its setup runs last
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
-    modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+    BrittleHost::add_fix(modify, fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
   // the forces a data file carried go to it, at the first init after read_data
   auto *store = dynamic_cast<FixBrittleState *>(modify->fix[modify->find_fix(BrittleState::FIX_ID)]);
   auto *cont = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
@@ -727,7 +728,7 @@ void BondBrittle::read_restart_settings(FILE *fp)
   MPI_Bcast(&guard, 1, MPI_DOUBLE, 0, world);
   restart_format = have[0] > 0 ? -1 : have[0];
   if (have[0] != RESTART_FORMAT && have[0] != -2 && have[0] <= 0)
-    error->all(FLERR, "Bond brittle: the restart file holds settings of format {}, which this "
+    BrittleHost::all(error, FLERR, "Bond brittle: the restart file holds settings of format {}, which this "
                       "version does not know (it writes {}): a newer BRITTLE-DEM wrote it",
                -have[0], -RESTART_FORMAT);
   nslots = have[1];
@@ -894,7 +895,7 @@ void BondBrittle::report_timestep()
   if (update->nsteps == 0) return;    // nothing to guard in a run 0
   const TimestepEstimate t = critical_timestep();
   if (t.other_bonds > 0 && comm->me == 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Bond brittle: the critical time step covers bond style brittle only; {} "
                    "bonds of other styles (bond_style hybrid) are not in it",
                    t.other_bonds);
@@ -907,19 +908,19 @@ void BondBrittle::report_timestep()
                    "{:.6g} is {:.3f} of it, guard {}\n",
                    t.dt, mode, t.atom, update->dt, ratio, guard);
   if (ratio > 1.0 && overstep_error)
-    error->all(FLERR,
+    BrittleHost::all(error, FLERR, 
                "Bond brittle: timestep {:.6g} is {:.4g} times the critical time step {:.6g} "
                "({} mode of disk {}): the run would be unstable. Use a smaller timestep "
                "(brittle/timestep 0.5 sets half the critical one), or 'bond_style brittle "
                "critical warn' to run anyway",
                update->dt, ratio, t.dt, mode, t.atom);
   if (ratio > 1.0 && comm->me == 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Bond brittle: timestep {:.6g} is {:.4g} times the critical time step {:.6g} "
                    "({} mode of disk {}): the run will be unstable (critical warn)",
                    update->dt, ratio, t.dt, mode, t.atom);
   else if (guard > 0.0 && ratio > guard && comm->me == 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Bond brittle: timestep {:.6g} exceeds {} of the critical time step {:.6g} "
                    "({} mode of disk {}): the run may become unstable",
                    update->dt, guard, t.dt, mode, t.atom);
@@ -936,7 +937,7 @@ void BondBrittle::restore_for_writing()
 {
   restore_state();
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
-    modify->add_fix(fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
+    BrittleHost::add_fix(modify, fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
 }
 
 // Both atoms of a bond keep a copy of its state. A data file of the first
@@ -965,7 +966,7 @@ void BondBrittle::check_state_rows()
   tagint any[2];
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   if (any[0])
-    error->all(FLERR,
+    BrittleHost::all(error, FLERR, 
                "Bond brittle: the two atoms of bond {}-{} hold different states. The known "
                "cause is a data file of the first format (section {}, one row per atom) "
                "whose row was longer than the 255 characters that read_data reads, and was "

@@ -14,6 +14,7 @@ BondStyle(brittle,BondBrittle);
 #ifndef LMP_BOND_BRITTLE_H
 #define LMP_BOND_BRITTLE_H
 
+#include "brittle_host.h"
 #include "bond.h"
 #include "brittle_contact_law.h"
 #include "brittle_face_contact.h"
@@ -36,11 +37,11 @@ class BondBrittle : public Bond {
   double equilibrium_distance(int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
-  void write_restart_settings(FILE *) override;
-  void read_restart_settings(FILE *) override;
+  void write_restart_settings(FILE *) BRITTLE_HOST_OVERRIDE;
+  void read_restart_settings(FILE *) BRITTLE_HOST_OVERRIDE;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
-  void *extract(const char *, int &) override;
+  void *extract(const char *, int &) BRITTLE_HOST_OVERRIDE;
   // re-create the per-atom state storage now, e.g. after read_restart
   // when no run follows (write_data noinit): restores its restart data
   void restore_state();

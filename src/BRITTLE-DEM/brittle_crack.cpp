@@ -11,6 +11,7 @@
 #include "brittle_state.h"
 #include "comm.h"
 #include "domain.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "force.h"
 
@@ -64,11 +65,11 @@ bool image_crosses(const double *p, const double *r, const double *q1, const dou
 void BrittleCrack::command(int narg, char **arg)
 {
   if (narg != 4 && narg != 6)
-    error->all(FLERR, "Illegal brittle/crack command: expected 'brittle/crack x1 y1 x2 y2 "
+    BrittleHost::all(error, FLERR, "Illegal brittle/crack command: expected 'brittle/crack x1 y1 x2 y2 "
                       "[contact yes|no|face]'");
   auto *bond = BondBrittle::of(lmp);
-  if (!bond) error->all(FLERR, "Brittle/crack requires bond_style brittle");
-  if (!domain->box_exist) error->all(FLERR, "Brittle/crack before the simulation box is defined");
+  if (!bond) BrittleHost::all(error, FLERR, "Brittle/crack requires bond_style brittle");
+  if (!domain->box_exist) BrittleHost::all(error, FLERR, "Brittle/crack before the simulation box is defined");
   const double q1[2] = {utils::numeric(FLERR, arg[0], false, lmp),
                         utils::numeric(FLERR, arg[1], false, lmp)};
   const double q2[2] = {utils::numeric(FLERR, arg[2], false, lmp),
@@ -77,23 +78,23 @@ void BrittleCrack::command(int narg, char **arg)
   bool face = false;
   if (narg == 6) {
     if (strcmp(arg[4], "contact") != 0)
-      error->all(FLERR, "Brittle/crack: unknown keyword {}", arg[4]);
+      BrittleHost::all(error, FLERR, "Brittle/crack: unknown keyword {}", arg[4]);
     if (strcmp(arg[5], "no") == 0) flags |= BrittleState::NO_CONTACT;
     else if (strcmp(arg[5], "face") == 0) face = true;
     else if (strcmp(arg[5], "yes") != 0)
-      error->all(FLERR, "Brittle/crack: contact must be yes, no or face, got {}", arg[5]);
+      BrittleHost::all(error, FLERR, "Brittle/crack: contact must be yes, no or face, got {}", arg[5]);
   }
   for (double v : {q1[0], q1[1], q2[0], q2[1]})
-    if (!std::isfinite(v)) error->all(FLERR, "Brittle/crack: segment coordinate {} is not finite", v);
+    if (!std::isfinite(v)) BrittleHost::all(error, FLERR, "Brittle/crack: segment coordinate {} is not finite", v);
   // periodic images of a bond are tried over the segment's extent: keep it sane
   const double prd[2] = {domain->xprd, domain->yprd};
   for (int d = 0; d < 2; d++)
     if (domain->periodicity[d] && std::fabs(q2[d] - q1[d]) > MAX_IMAGES * prd[d])
-      error->all(FLERR, "Brittle/crack: the segment spans {:.3g} periodic box lengths along {}, "
+      BrittleHost::all(error, FLERR, "Brittle/crack: the segment spans {:.3g} periodic box lengths along {}, "
                         "more than {}", std::fabs(q2[d] - q1[d]) / prd[d], d ? 'y' : 'x', MAX_IMAGES);
   // the unit normal of the segment, for contact face
   const double len = std::hypot(q2[0] - q1[0], q2[1] - q1[1]);
-  if (len <= 0.0) error->all(FLERR, "Brittle/crack: the segment has zero length");
+  if (len <= 0.0) BrittleHost::all(error, FLERR, "Brittle/crack: the segment has zero length");
   const double nx = -(q2[1] - q1[1]) / len, ny = (q2[0] - q1[0]) / len;
 
   // every owned end flags its own copy of the bond's state
@@ -119,7 +120,7 @@ void BrittleCrack::command(int narg, char **arg)
   double all[2];
   MPI_Allreduce(counts, all, 2, MPI_DOUBLE, MPI_SUM, world);
   if (all[1] > 0.0)
-    error->all(FLERR, "Brittle/crack: {} bonds have no reference state yet: issue 'run 0' first",
+    BrittleHost::all(error, FLERR, "Brittle/crack: {} bonds have no reference state yet: issue 'run 0' first",
                (bigint) all[1]);
   if (comm->me == 0)
     utils::logmesg(lmp, "brittle/crack: {} bonds cut by ({} {})-({} {})\n", (bigint) all[0], q1[0],

@@ -12,25 +12,13 @@
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
-#include "utils.h"
+#include "brittle_host.h"
 
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
-namespace {
-// fix nve/sphere's moment-of-inertia prefactor (0.4 sphere, 0.5 disc): a
-// pointer to its protected member, taken the one legal way, via a class
-// derived from it
-struct InertiaOf : FixNVESphere {
-  static double of(Fix *fix)
-  {
-    constexpr double FixNVESphere::*member = &InertiaOf::inertia;
-    return static_cast<FixNVESphere *>(fix)->*member;
-  }
-};
-}    // namespace
 
 void BrittleIntegratorCheck::warn(LAMMPS *lmp)
 {
@@ -44,15 +32,15 @@ void BrittleIntegratorCheck::warn(LAMMPS *lmp)
     if (!fix->time_integrate || told.count(fix->id)) continue;
     const std::string style = fix->style;
     if (style == "nve/sphere" || style == "nve/sphere/omp") {
-      if (std::fabs(InertiaOf::of(fix) - 0.5) > 1e-12) {
-        lmp->error->warning(FLERR, fmt::format(
+      if (std::fabs(BrittleHost::nve_sphere_inertia(lmp, fix) - 0.5) > 1e-12) {
+        BrittleHost::warning(lmp->error, FLERR, fmt::format(
             "Bond brittle: fix {} nve/sphere turns the disks as spheres (inertia 2/5 m r^2); "
             "bond brittle's disks are discs: use 'fix {} {} nve/sphere disc'",
             fix->id, fix->id, lmp->group->names[fix->igroup]));
         told.insert(fix->id);
       }
     } else if (style == "nve" || style == "nve/limit" || style == "nve/omp") {
-      lmp->error->warning(FLERR, fmt::format(
+      BrittleHost::warning(lmp->error, FLERR, fmt::format(
           "Bond brittle: fix {} {} moves the disks but does not turn them (omega stays fixed "
           "while the bonds apply torques): use 'fix {} {} nve/sphere disc'",
           fix->id, style, fix->id, lmp->group->names[fix->igroup]));
@@ -60,7 +48,7 @@ void BrittleIntegratorCheck::warn(LAMMPS *lmp)
     }
   }
   if (lmp->domain->dimension == 2 && !plane && !told.count("enforce2d")) {
-    lmp->error->warning(FLERR, "Bond brittle: no fix enforce2d in this 2D run: out-of-plane forces and "
+    BrittleHost::warning(lmp->error, FLERR, "Bond brittle: no fix enforce2d in this 2D run: out-of-plane forces and "
                        "velocities that other commands introduce would grow; use 'fix ID all "
                        "enforce2d'");
     told.insert("enforce2d");

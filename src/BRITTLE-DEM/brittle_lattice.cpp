@@ -10,6 +10,7 @@
 #include "brittle_hex_lattice.h"
 #include "comm.h"
 #include "domain.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "force.h"
 #include "input.h"
@@ -32,7 +33,7 @@ double finite_arg(const char *keyword, const char *text, LAMMPS *lmp)
 {
   const double v = utils::numeric(FLERR, text, false, lmp);
   if (!std::isfinite(v))
-    lmp->error->all(FLERR, "Brittle/lattice: {} = {} is not finite", keyword, text);
+    BrittleHost::all(lmp->error, FLERR, "Brittle/lattice: {} = {} is not finite", keyword, text);
   return v;
 }
 
@@ -80,36 +81,36 @@ std::vector<std::string> lattice_words(const HexLattice &L, double phi, double d
 void BrittleLattice::check_setup()
 {
   if (!domain->box_exist)
-    error->all(FLERR, "Brittle/lattice: no simulation box yet: create it first "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: no simulation box yet: create it first "
                       "(create_box N REGION bond/types 1 extra/bond/per/atom 6)");
   if (domain->dimension != 2)
-    error->all(FLERR, "Brittle/lattice: the lattice is 2D: it requires 'dimension 2'");
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the lattice is 2D: it requires 'dimension 2'");
   if (domain->triclinic)
-    error->all(FLERR, "Brittle/lattice: the box must be orthogonal, not triclinic");
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the box must be orthogonal, not triclinic");
   if (domain->xperiodic || domain->yperiodic)
-    error->all(FLERR, "Brittle/lattice: the box is periodic in x or y; a lattice at any angle "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the box is periodic in x or y; a lattice at any angle "
                       "does not fit a periodic box: use boundary s s p (or f f p)");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "Brittle/lattice: the atom style has no disk diameter, mass, spin or "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the atom style has no disk diameter, mass, spin or "
                       "torque: use atom_style hybrid sphere bond");
-  if (atom->molecular != Atom::MOLECULAR || !atom->avec->bonds_allow)
-    error->all(FLERR, "Brittle/lattice: the atom style has no bonds: use atom_style hybrid "
+  if (atom->molecular != BrittleHost::MOLECULAR || !atom->avec->bonds_allow)
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the atom style has no bonds: use atom_style hybrid "
                       "sphere bond");
   if (force->newton_bond)
-    error->all(FLERR, "Brittle/lattice: bond style brittle requires newton_bond off: use "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: bond style brittle requires newton_bond off: use "
                       "'newton on off' before the box is created");
   if (!BondBrittle::of(lmp))
-    error->all(FLERR, "Brittle/lattice requires bond_style brittle: define it before "
+    BrittleHost::all(error, FLERR, "Brittle/lattice requires bond_style brittle: define it before "
                       "brittle/lattice");
   if (atom->bond_per_atom < 6)
-    error->all(FLERR, "Brittle/lattice: the box holds {} bonds per atom, a disk has 6: create "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the box holds {} bonds per atom, a disk has 6: create "
                       "the box with 'extra/bond/per/atom 6'", atom->bond_per_atom);
 }
 
 Region *BrittleLattice::region_arg(const char *keyword, const char *name)
 {
   const int iregion = domain->find_region(name);
-  if (iregion < 0) error->all(FLERR, "Brittle/lattice: {} region {} does not exist", keyword, name);
+  if (iregion < 0) BrittleHost::all(error, FLERR, "Brittle/lattice: {} region {} does not exist", keyword, name);
   Region *r = domain->regions[iregion];
   r->prematch();
   return r;
@@ -118,7 +119,7 @@ Region *BrittleLattice::region_arg(const char *keyword, const char *name)
 void BrittleLattice::command(int narg, char **arg)
 {
   if (narg < 1)
-    error->all(FLERR, "Illegal brittle/lattice command: expected 'brittle/lattice REGION d D "
+    BrittleHost::all(error, FLERR, "Illegal brittle/lattice command: expected 'brittle/lattice REGION d D "
                       "material E NU RHO [keyword value ...]'");
   check_setup();
   region_arg("the", arg[0]);    // exists (create_atoms uses it)
@@ -131,14 +132,14 @@ void BrittleLattice::command(int narg, char **arg)
   int iarg = 1;
   auto need = [&](int n) {
     if (iarg + n >= narg)
-      error->all(FLERR, "Brittle/lattice: keyword {} needs {} value(s)", arg[iarg], n);
+      BrittleHost::all(error, FLERR, "Brittle/lattice: keyword {} needs {} value(s)", arg[iarg], n);
   };
   while (iarg < narg) {
     const char *key = arg[iarg];
     if (strcmp(key, "d") == 0) {
       need(1);
       d = finite_arg("d", arg[iarg + 1], lmp);
-      if (!(d > 0.0)) error->all(FLERR, "Brittle/lattice: d = {} must be > 0", arg[iarg + 1]);
+      if (!(d > 0.0)) BrittleHost::all(error, FLERR, "Brittle/lattice: d = {} must be > 0", arg[iarg + 1]);
       have_d = true;
       iarg += 2;
     } else if (strcmp(key, "material") == 0) {
@@ -147,7 +148,7 @@ void BrittleLattice::command(int narg, char **arg)
       nu = finite_arg("nu", arg[iarg + 2], lmp);
       rho = finite_arg("density", arg[iarg + 3], lmp);
       if (!(rho > 0.0))
-        error->all(FLERR, "Brittle/lattice: density = {} must be > 0", arg[iarg + 3]);
+        BrittleHost::all(error, FLERR, "Brittle/lattice: density = {} must be > 0", arg[iarg + 3]);
       have_material = true;
       iarg += 4;
     } else if (strcmp(key, "phi") == 0) {
@@ -157,7 +158,7 @@ void BrittleLattice::command(int narg, char **arg)
     } else if (strcmp(key, "disk") == 0 || strcmp(key, "centroid") == 0) {
       need(2);
       if (placed)
-        error->all(FLERR, "Brittle/lattice: give one of disk X Y or centroid X Y, not both");
+        BrittleHost::all(error, FLERR, "Brittle/lattice: give one of disk X Y or centroid X Y, not both");
       centroid = key[0] == 'c';
       px = finite_arg(key, arg[iarg + 1], lmp);
       py = finite_arg(key, arg[iarg + 2], lmp);
@@ -171,53 +172,53 @@ void BrittleLattice::command(int narg, char **arg)
       need(1);
       type = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (type < 1 || type > atom->ntypes)
-        error->all(FLERR, "Brittle/lattice: type = {} must be in [1, {}] (the box's atom types)",
+        BrittleHost::all(error, FLERR, "Brittle/lattice: type = {} must be in [1, {}] (the box's atom types)",
                    arg[iarg + 1], atom->ntypes);
       iarg += 2;
     } else if (strcmp(key, "bondtype") == 0) {
       need(1);
       btype = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (btype < 1 || btype > atom->nbondtypes)
-        error->all(FLERR, "Brittle/lattice: bondtype = {} must be in [1, {}] (the box's bond "
+        BrittleHost::all(error, FLERR, "Brittle/lattice: bondtype = {} must be in [1, {}] (the box's bond "
                           "types)", arg[iarg + 1], atom->nbondtypes);
       iarg += 2;
     } else if (strcmp(key, "h") == 0) {
       need(1);
       h = finite_arg("h", arg[iarg + 1], lmp);
-      if (!(h > 0.0)) error->all(FLERR, "Brittle/lattice: h = {} must be > 0", arg[iarg + 1]);
+      if (!(h > 0.0)) BrittleHost::all(error, FLERR, "Brittle/lattice: h = {} must be > 0", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(key, "damp") == 0) {
       need(1);
       damp = finite_arg("damp", arg[iarg + 1], lmp);
       iarg += 2;
     } else
-      error->all(FLERR, "Brittle/lattice: unknown keyword {}", key);
+      BrittleHost::all(error, FLERR, "Brittle/lattice: unknown keyword {}", key);
   }
-  if (!have_d) error->all(FLERR, "Brittle/lattice: the disk diameter is missing: d D");
+  if (!have_d) BrittleHost::all(error, FLERR, "Brittle/lattice: the disk diameter is missing: d D");
   if (!have_material)
-    error->all(FLERR, "Brittle/lattice: the material is missing: material E NU RHO");
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the material is missing: material E NU RHO");
   if (!(h > 0.0)) h = d;    // the paper's thickness h = d
   if (atom->nbondtypes < 1)
-    error->all(FLERR, "Brittle/lattice: the box has no bond types: create it with "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the box has no bond types: create it with "
                       "'bond/types 1'");
 
   // the bonds' material first: bond_coeff checks E and nu
   auto *bond = BondBrittle::of(lmp);
-  input->one(fmt::format("bond_coeff {} {:.17g} {:.17g} h {:.17g} damp {:.17g}", btype, E, nu, h,
+  BrittleHost::command(input, fmt::format("bond_coeff {} {:.17g} {:.17g} h {:.17g} damp {:.17g}", btype, E, nu, h,
                          damp));
   // dampers act on relative velocities, ghosts' too
-  if (damp > 0.0 && !comm->ghost_velocity) input->one("comm_modify vel yes");
+  if (damp > 0.0 && !comm->ghost_velocity) BrittleHost::command(input, "comm_modify vel yes");
   // per-atom masses rule; a per-type mass keeps write_data's file readable
-  if (atom->mass && !atom->mass_setflag[type]) input->one(fmt::format("mass {} 1.0", type));
+  if (atom->mass && !atom->mass_setflag[type]) BrittleHost::command(input, fmt::format("mass {} 1.0", type));
 
   if (!(domain->boxlo[2] > -d && domain->boxhi[2] <= d))
-    error->all(FLERR, "Brittle/lattice: the box's z range [{}, {}] must lie within (-d, d] = "
+    BrittleHost::all(error, FLERR, "Brittle/lattice: the box's z range [{}, {}] must lie within (-d, d] = "
                       "(-{}, {}]: one layer of disks at z = 0 (e.g. z from -0.5 d to 0.5 d)",
                domain->boxlo[2], domain->boxhi[2], d, d);
   // create_bonds needs a pair cutoff beyond the bonds: a pair style that computes nothing
   if (!force->pair) {
-    input->one(fmt::format("pair_style zero {:.17g}", 1.5 * d));
-    input->one("pair_coeff * *");
+    BrittleHost::command(input, fmt::format("pair_style zero {:.17g}", 1.5 * d));
+    BrittleHost::command(input, "pair_coeff * *");
   }
 
   // the disks: create_atoms on a lattice of this command's own, so the
@@ -234,7 +235,7 @@ void BrittleLattice::command(int narg, char **arg)
     for (auto &w : words) argv.push_back(&w[0]);
     Lattice *mine = new Lattice(lmp, (int) argv.size(), argv.data());
     std::swap(domain->lattice, mine);
-    input->one(fmt::format("create_atoms {} region {}", type, region_id));
+    BrittleHost::command(input, fmt::format("create_atoms {} region {}", type, region_id));
     std::swap(domain->lattice, mine);
     delete mine;
   }
@@ -265,25 +266,25 @@ void BrittleLattice::command(int narg, char **arg)
   MPI_Allreduce(&ndropped, &nall_dropped, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   atom->natoms -= nall_dropped;
   atom->tag_extend();
-  atom->tag_check();
-  if (atom->map_style != Atom::MAP_NONE) {
+  BrittleHost::tag_check(atom);
+  if (atom->map_style != BrittleHost::MAP_NONE) {
     atom->map_init();
     atom->map_set();
   }
   const bigint ndisks = atom->natoms - natoms_before;
   if (ndisks == 0)
-    error->all(FLERR, "Brittle/lattice: no disk centre of the lattice lies in region {}{}", region_id,
+    BrittleHost::all(error, FLERR, "Brittle/lattice: no disk centre of the lattice lies in region {}{}", region_id,
                exclude ? " outside the exclude region" : "");
 
   // the bonds: every pair of touching new disks
   const bigint nbonds_before = atom->nbonds;
   const std::string gname = "brittle_lattice_new";
-  if (group->find(gname) >= 0)
-    error->all(FLERR, "Brittle/lattice: group {} is in use: it is this command's own", gname);
-  input->one(fmt::format("group {} id > {}", gname, tag0));
-  input->one(fmt::format("create_bonds many {} {} {} {:.17g} {:.17g}", gname, gname, btype,
+  if (group->find(gname.c_str()) >= 0)
+    BrittleHost::all(error, FLERR, "Brittle/lattice: group {} is in use: it is this command's own", gname);
+  BrittleHost::command(input, fmt::format("group {} id > {}", gname, tag0));
+  BrittleHost::command(input, fmt::format("create_bonds many {} {} {} {:.17g} {:.17g}", gname, gname, btype,
                          0.9 * d, 1.1 * d));
-  input->one(fmt::format("group {} delete", gname));
+  BrittleHost::command(input, fmt::format("group {} delete", gname));
   const bigint nbonds = atom->nbonds - nbonds_before;
 
   const BrittleDEM::ContactStiffness k = bond->bond_stiffness(btype, d);

@@ -16,6 +16,7 @@
 #include "brittle_static_lattice.h"
 #include "comm.h"
 #include "domain.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "fix_brittle_break.h"
 #include "group.h"
@@ -87,23 +88,23 @@ std::string broadcast(const std::string &text, MPI_Comm world)
 void BrittleQuasistatic::parse(int narg, char **arg)
 {
   if (narg < 1)
-    error->all(FLERR, "Illegal brittle/quasistatic command: expected 'brittle/quasistatic "
+    BrittleHost::all(error, FLERR, "Illegal brittle/quasistatic command: expected 'brittle/quasistatic "
                       "fix-ID displace group dx dy dtheta ... [keyword value ...]'");
   const int ifix = modify->find_fix(arg[0]);
-  if (ifix < 0) error->all(FLERR, "Brittle/quasistatic: no fix with ID {}", arg[0]);
+  if (ifix < 0) BrittleHost::all(error, FLERR, "Brittle/quasistatic: no fix with ID {}", arg[0]);
   fix = dynamic_cast<FixBrittleBreak *>(modify->fix[ifix]);
-  if (!fix) error->all(FLERR, "Brittle/quasistatic: fix {} is not a fix brittle/break", arg[0]);
+  if (!fix) BrittleHost::all(error, FLERR, "Brittle/quasistatic: fix {} is not a fix brittle/break", arg[0]);
 
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     auto need = [&](int n) {
       if (iarg + n >= narg)
-        error->all(FLERR, "Brittle/quasistatic: keyword {} needs {} value(s)", key, n);
+        BrittleHost::all(error, FLERR, "Brittle/quasistatic: keyword {} needs {} value(s)", key, n);
     };
     auto group_of = [&](const char *name) {
       const int g = group->find(name);
-      if (g < 0) error->all(FLERR, "Brittle/quasistatic: group {} does not exist", name);
+      if (g < 0) BrittleHost::all(error, FLERR, "Brittle/quasistatic: group {} does not exist", name);
       return g;
     };
     if (key == "displace") {
@@ -114,19 +115,19 @@ void BrittleQuasistatic::parse(int narg, char **arg)
         const char *text = arg[iarg + 2 + c];
         if (strncmp(text, "v_", 2) == 0) {
           d.var[c] = text + 2;
-          const int ivar = input->variable->find(d.var[c].c_str());
-          if (ivar < 0) error->all(FLERR, "Brittle/quasistatic: variable {} does not exist", d.var[c]);
+          const int ivar = BrittleHost::find_variable(input->variable, d.var[c]);
+          if (ivar < 0) BrittleHost::all(error, FLERR, "Brittle/quasistatic: variable {} does not exist", d.var[c]);
           if (!input->variable->atomstyle(ivar))
-            error->all(FLERR, "Brittle/quasistatic: variable {} is not atom-style", d.var[c]);
+            BrittleHost::all(error, FLERR, "Brittle/quasistatic: variable {} is not atom-style", d.var[c]);
           d.value[c] = 0.0;
           continue;
         }
         d.value[c] = numeric_or_null(FLERR, text, lmp);
         if (std::isinf(d.value[c]))
-          error->all(FLERR, "Brittle/quasistatic: displace value {} is not finite", text);
+          BrittleHost::all(error, FLERR, "Brittle/quasistatic: displace value {} is not finite", text);
       }
       if (std::isnan(d.value[0]) && std::isnan(d.value[1]) && std::isnan(d.value[2]))
-        error->all(FLERR, "Brittle/quasistatic: displace {} holds nothing (all NULL)", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Brittle/quasistatic: displace {} holds nothing (all NULL)", arg[iarg + 1]);
       displace.push_back(d);
       iarg += 5;
     } else if (key == "measure") {
@@ -134,7 +135,7 @@ void BrittleQuasistatic::parse(int narg, char **arg)
       measure_group = group_of(arg[iarg + 1]);
       if (strcmp(arg[iarg + 2], "x") == 0) measure_component = 0;
       else if (strcmp(arg[iarg + 2], "y") == 0) measure_component = 1;
-      else error->all(FLERR, "Brittle/quasistatic: measure component must be x or y, got {}", arg[iarg + 2]);
+      else BrittleHost::all(error, FLERR, "Brittle/quasistatic: measure component must be x or y, got {}", arg[iarg + 2]);
       iarg += 3;
     } else if (key == "stop") {
       need(1);
@@ -143,13 +144,13 @@ void BrittleQuasistatic::parse(int narg, char **arg)
         need(2);
         stop_ruptures = utils::bnumeric(FLERR, arg[iarg + 2], false, lmp);
         if (stop_ruptures < 1)
-          error->all(FLERR, "Brittle/quasistatic: stop ruptures {} must be >= 1", arg[iarg + 2]);
+          BrittleHost::all(error, FLERR, "Brittle/quasistatic: stop ruptures {} must be >= 1", arg[iarg + 2]);
         iarg += 3;
       } else if (what == "drop") {
         need(2);
         stop_drop = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
         if (!(stop_drop > 0.0 && stop_drop < 1.0))
-          error->all(FLERR, "Brittle/quasistatic: stop drop {} must be in (0, 1), a fraction of the peak",
+          BrittleHost::all(error, FLERR, "Brittle/quasistatic: stop drop {} must be in (0, 1), a fraction of the peak",
                      arg[iarg + 2]);
         iarg += 3;
       } else if (what == "reach") {
@@ -157,13 +158,13 @@ void BrittleQuasistatic::parse(int narg, char **arg)
         for (int c = 0; c < 3; c++) {
           stop_reach[c] = utils::numeric(FLERR, arg[iarg + 2 + c], false, lmp);
           if (!std::isfinite(stop_reach[c]))
-            error->all(FLERR, "Brittle/quasistatic: stop reach value {} is not finite", arg[iarg + 2 + c]);
+            BrittleHost::all(error, FLERR, "Brittle/quasistatic: stop reach value {} is not finite", arg[iarg + 2 + c]);
         }
         if (!(stop_reach[2] > 0.0))
-          error->all(FLERR, "Brittle/quasistatic: stop reach distance {} must be > 0", arg[iarg + 4]);
+          BrittleHost::all(error, FLERR, "Brittle/quasistatic: stop reach distance {} must be > 0", arg[iarg + 4]);
         iarg += 5;
       } else
-        error->all(FLERR, "Brittle/quasistatic: stop must be ruptures, drop or reach, got {}", what);
+        BrittleHost::all(error, FLERR, "Brittle/quasistatic: stop must be ruptures, drop or reach, got {}", what);
     } else if (key == "series") {
       need(1);
       series_file = arg[iarg + 1];
@@ -172,18 +173,18 @@ void BrittleQuasistatic::parse(int narg, char **arg)
     } else if (key == "dump") {
       need(1);
       dump_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (dump_every < 0) error->all(FLERR, "Brittle/quasistatic: dump {} must be >= 0", arg[iarg + 1]);
+      if (dump_every < 0) BrittleHost::all(error, FLERR, "Brittle/quasistatic: dump {} must be >= 0", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "print") {
       need(1);
       print_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (print_every < 0) error->all(FLERR, "Brittle/quasistatic: print {} must be >= 0", arg[iarg + 1]);
+      if (print_every < 0) BrittleHost::all(error, FLERR, "Brittle/quasistatic: print {} must be >= 0", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "leave") {
       need(1);
       if (strcmp(arg[iarg + 1], "loaded") == 0) leave_loaded = true;
       else if (strcmp(arg[iarg + 1], "reference") == 0) leave_loaded = false;
-      else error->all(FLERR, "Brittle/quasistatic: leave must be loaded or reference, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Brittle/quasistatic: leave must be loaded or reference, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "prefix") {
       need(1);
@@ -192,16 +193,16 @@ void BrittleQuasistatic::parse(int narg, char **arg)
     } else if (key == "columns") {
       need(1);
       max_columns = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (max_columns < 1) error->all(FLERR, "Brittle/quasistatic: columns {} must be >= 1", arg[iarg + 1]);
+      if (max_columns < 1) BrittleHost::all(error, FLERR, "Brittle/quasistatic: columns {} must be >= 1", arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR, "Brittle/quasistatic: unknown keyword {}", key);
+      BrittleHost::all(error, FLERR, "Brittle/quasistatic: unknown keyword {}", key);
   }
   if (displace.empty())
-    error->all(FLERR, "Brittle/quasistatic: no displace keyword: nothing loads the lattice");
+    BrittleHost::all(error, FLERR, "Brittle/quasistatic: no displace keyword: nothing loads the lattice");
   for (const Displace &d : displace)
     if (group->count(d.group) == 0)
-      error->all(FLERR, "Brittle/quasistatic: group {} of displace has no atoms", group->names[d.group]);
+      BrittleHost::all(error, FLERR, "Brittle/quasistatic: group {} of displace has no atoms", group->names[d.group]);
   // the measured load: by default the first displaced group's first nonzero component
   if (measure_group < 0)
     for (const Displace &d : displace) {
@@ -213,7 +214,7 @@ void BrittleQuasistatic::parse(int narg, char **arg)
       if (measure_group >= 0) break;
     }
   if (measure_group < 0)
-    error->all(FLERR, "Brittle/quasistatic: no displace keyword moves a group in x or y: use measure");
+    BrittleHost::all(error, FLERR, "Brittle/quasistatic: no displace keyword moves a group in x or y: use measure");
 }
 
 /* ----------------------------------------------------------------------
@@ -230,14 +231,14 @@ std::vector<double> BrittleQuasistatic::imposed_here()
     for (int c = 0; c < 3; c++) {
       if (d.var[c].empty() && std::isnan(d.value[c])) continue;
       if (!d.var[c].empty()) {
-        const int ivar = input->variable->find(d.var[c].c_str());
+        const int ivar = BrittleHost::find_variable(input->variable, d.var[c]);
         input->variable->compute_atom(ivar, d.group, values.data(), 1, 0);
       }
       for (int i = 0; i < nlocal; i++) {
         if (!(atom->mask[i] & group->bitmask[d.group])) continue;
         const double v = d.var[c].empty() ? d.value[c] : values[i];
         if (!std::isfinite(v))
-          error->one(FLERR, "Brittle/quasistatic: variable {} is {} at atom {}", d.var[c], v,
+          BrittleHost::one(error, FLERR, "Brittle/quasistatic: variable {} is {} at atom {}", d.var[c], v,
                      atom->tag[i]);
         double &slot = held[3 * i + c];
         if (!std::isnan(slot) && slot != v && conflict.empty())
@@ -250,9 +251,9 @@ std::vector<double> BrittleQuasistatic::imposed_here()
   int bad = !conflict.empty(), any = 0;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) {
-    if (bad) error->one(FLERR, "Brittle/quasistatic: conflicting constraints: {}", conflict);
+    if (bad) BrittleHost::one(error, FLERR, "Brittle/quasistatic: conflicting constraints: {}", conflict);
     MPI_Barrier(world);
-    error->all(FLERR, "Brittle/quasistatic: conflicting constraints");
+    BrittleHost::all(error, FLERR, "Brittle/quasistatic: conflicting constraints");
   }
   return held;
 }
@@ -296,7 +297,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
   double all_missing = 0.0;
   MPI_Allreduce(&missing, &all_missing, 1, MPI_DOUBLE, MPI_SUM, world);
   if (all_missing > 0.0)
-    error->all(FLERR, "Brittle/quasistatic: {} bonds have no reference state yet: issue 'run 0' first",
+    BrittleHost::all(error, FLERR, "Brittle/quasistatic: {} bonds have no reference state yet: issue 'run 0' first",
                (bigint) all_missing);
 
   const int nsend = (int) mine.size();
@@ -342,7 +343,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
       // a rupture dropped from the topology whose other atom was deleted: nothing to gather
       if (b < 0 && ((int) w[1] & BrittleState::DROPPED)) continue;
       if (b < 0)
-        error->one(FLERR, "Brittle/quasistatic: atom {} is bonded to atom {}, which does not exist",
+        BrittleHost::one(error, FLERR, "Brittle/quasistatic: atom {} is bonded to atom {}, which does not exist",
                    disks[a].tag, (tagint) w[0]);
       BrittleStaticLattice::Link l;
       l.a = a;
@@ -375,7 +376,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
     }
   }
   if (!loaded.empty())
-    error->one(FLERR,
+    BrittleHost::one(error, FLERR, 
                "Brittle/quasistatic starts from an unloaded lattice, but {}: issue it before the "
                "lattice is loaded (e.g. right after the pre-crack), or leave the last one with "
                "'leave reference'",
@@ -392,7 +393,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
         new BrittleStaticLattice(std::move(disks), std::move(links), std::move(imposed), bond, fix,
                                  options));
   } catch (const StaticSingular &e) {
-    error->one(FLERR,
+    BrittleHost::one(error, FLERR, 
                "Brittle/quasistatic: {} near atom {}: a part of the lattice can move without "
                "deforming it. Hold it with displace, or check the bonds there",
                e.what(), e.disk >= 0 ? tags[e.disk] : 0);
@@ -402,12 +403,7 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
 
 void BrittleQuasistatic::set_variable(const std::string &name, double value)
 {
-  const int ivar = input->variable->find(name.c_str());
-  if (ivar >= 0 && input->variable->internalstyle(ivar)) {
-    input->variable->internal_set(ivar, value);
-    return;
-  }
-  input->one(fmt::format("variable {} internal {:.17g}", name, value));
+  BrittleHost::set_internal_variable(input, name, value);
 }
 
 /* ----------------------------------------------------------------------
@@ -435,7 +431,7 @@ BrittleQuasistatic::Measure BrittleQuasistatic::measure_of(const BrittleStaticLa
   }
   MPI_Bcast(&unheld, 1, MPI_INT, 0, world);
   if (unheld)
-    error->all(FLERR, "Brittle/quasistatic: measure {} {}: {} disks of the group do not have that "
+    BrittleHost::all(error, FLERR, "Brittle/quasistatic: measure {} {}: {} disks of the group do not have that "
                       "component displaced", group->names[measure_group], "xy"[measure_component],
                unheld);
   return m;
@@ -445,7 +441,7 @@ FILE *BrittleQuasistatic::open_series(const Measure &m)
 {
   if (comm->me != 0 || series_file.empty()) return nullptr;
   FILE *series = fopen(series_file.c_str(), "w");
-  if (!series) error->one(FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
+  if (!series) BrittleHost::one(error, FLERR, "Brittle/quasistatic: cannot open series file {}", series_file);
   fmt::print(series, "# brittle/quasistatic, one line per event: step ruptures lambda load "
                      "displacement fraction\n"
                      "# load: the force the displacement of group {} applies along {}, "
@@ -516,9 +512,9 @@ BrittleQuasistatic::Status BrittleQuasistatic::next_event(BrittleStaticLattice &
 
 void BrittleQuasistatic::command(int narg, char **arg)
 {
-  if (!domain->box_exist) error->all(FLERR, "Brittle/quasistatic before the simulation box is defined");
+  if (!domain->box_exist) BrittleHost::all(error, FLERR, "Brittle/quasistatic before the simulation box is defined");
   bond = BondBrittle::of(lmp);
-  if (!bond) error->all(FLERR, "Brittle/quasistatic requires bond_style brittle");
+  if (!bond) BrittleHost::all(error, FLERR, "Brittle/quasistatic requires bond_style brittle");
   parse(narg, arg);
   lmp->init();    // the bond style's state, the fix's settings and file, the dumps
   const double start = MPI_Wtime();
@@ -538,7 +534,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
   }
   if (lattice && !lattice->system().gauges().empty()) {
     const int d = lattice->system().gauges().front();
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Brittle/quasistatic: the imposed displacements leave {} rigid motion(s) of the "
                    "lattice free; each is held at one disk (e.g. the {} of atom {}), which moves "
                    "the lattice rigidly and changes no force",
@@ -600,7 +596,7 @@ void BrittleQuasistatic::command(int narg, char **arg)
     bcast_from_busy_root(&status, 1, MPI_INT, world);
     if (status == FAILED) {
       const std::string text = broadcast(message, world);
-      error->all(FLERR, "Brittle/quasistatic: at event {}: {}", t.events + 1, text);
+      BrittleHost::all(error, FLERR, "Brittle/quasistatic: at event {}: {}", t.events + 1, text);
     }
     return status;
   };

@@ -9,6 +9,7 @@
 #include "brittle_result.h"
 
 #include "comm.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "fmt/format.h"
 
@@ -79,10 +80,10 @@ std::string json_value(const char *text)
 void BrittleResult::command(int narg, char **arg)
 {
   if (narg < 1 || narg % 2 != 1)
-    error->all(FLERR, "Illegal brittle/result command: expected 'brittle/result FILE key value ...'");
+    BrittleHost::all(error, FLERR, "Illegal brittle/result command: expected 'brittle/result FILE key value ...'");
   for (int k = 1; k < narg; k += 2)
     if (strcmp(arg[k], "ranks") == 0 || strcmp(arg[k], "wall_s") == 0)
-      error->all(FLERR, "Brittle/result: key {} is added by the command itself; use another name",
+      BrittleHost::all(error, FLERR, "Brittle/result: key {} is added by the command itself; use another name",
                  arg[k]);
   if (comm->me != 0 || strcmp(arg[0], "none") == 0) return;
   std::string line = "{";
@@ -91,7 +92,7 @@ void BrittleResult::command(int narg, char **arg)
   line += fmt::format("\"ranks\": {}, \"wall_s\": {:.3f}}}\n", comm->nprocs,
                       MPI_Wtime() - lmp->initclock);
   FILE *fp = fopen(arg[0], "a");
-  if (!fp) error->one(FLERR, "Brittle/result: cannot open {}", arg[0]);
+  if (!fp) BrittleHost::one(error, FLERR, "Brittle/result: cannot open {}", arg[0]);
   fputs(line.c_str(), fp);
   fclose(fp);
 }

@@ -5,6 +5,7 @@
 #include "brittle_state.h"
 
 #include "atom.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "fix_brittle_state.h"
 #include "fmt/format.h"
@@ -18,10 +19,10 @@ using namespace LAMMPS_NS;
 int BrittleState::slots_of(LAMMPS *lmp)
 {
   int flag = 0, cols = 0;
-  const int idx = lmp->atom->find_custom(ARRAY_NAME, flag, cols);
+  const int idx = BrittleHost::find_int_array(lmp, ARRAY_NAME, flag, cols);
   if (idx < 0) return 0;
   if (flag != 0 || cols < columns(1) || (cols - 2) % 6 != 0)
-    lmp->error->all(FLERR, "Per-atom array {} exists but is not BRITTLE-DEM's state", ARRAY_NAME);
+    BrittleHost::all(lmp->error, FLERR, "Per-atom array {} exists but is not BRITTLE-DEM's state", ARRAY_NAME);
   return (cols - 2) / 6;
 }
 
@@ -61,13 +62,13 @@ int BrittleState::ensure(LAMMPS *lmp, int nslots)
 bool BrittleState::bind(LAMMPS *lmp)
 {
   int flag = 0, cols = 0;
-  const int idx = lmp->atom->find_custom(ARRAY_NAME, flag, cols);
+  const int idx = BrittleHost::find_int_array(lmp, ARRAY_NAME, flag, cols);
   if (idx < 0 || flag != 0) {
     rows = nullptr;
     nslots = 0;
     return false;
   }
-  rows = lmp->atom->iarray[idx];
+  rows = BrittleHost::int_array(lmp, idx);
   nslots = (cols - 2) / 6;
   return true;
 }

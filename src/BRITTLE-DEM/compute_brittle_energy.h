@@ -23,11 +23,12 @@ ComputeStyle(brittle/energy,ComputeBrittleEnergy);
 #ifndef LMP_COMPUTE_BRITTLE_ENERGY_H
 #define LMP_COMPUTE_BRITTLE_ENERGY_H
 
+#include "brittle_host.h"
 #include "compute.h"
 
 namespace LAMMPS_NS {
 
-class ComputeBrittleEnergy : public Compute {
+class ComputeBrittleEnergy : public BrittleHost::Compute {
  public:
   ComputeBrittleEnergy(class LAMMPS *, int, char **);
   ~ComputeBrittleEnergy() override;

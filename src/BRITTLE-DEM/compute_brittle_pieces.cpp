@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "brittle_state.h"
 #include "comm.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "group.h"
 #include "update.h"
@@ -34,7 +35,7 @@ ComputeBrittlePieces::ComputeBrittlePieces(LAMMPS *lmp, int narg, char **arg) :
     for (int k = 0; k < 2; k++) {
       const int igroup = group->find(arg[4 + k]);
       if (igroup < 0)
-        error->all(FLERR, "Compute brittle/pieces: group {} does not exist", arg[4 + k]);
+        BrittleHost::all(error, FLERR, "Compute brittle/pieces: group {} does not exist", arg[4 + k]);
       (k ? g2bit : g1bit) = group->bitmask[igroup];
     }
   } else if (narg == 8 && strcmp(arg[3], "line") == 0) {
@@ -42,15 +43,15 @@ ComputeBrittlePieces::ComputeBrittlePieces(LAMMPS *lmp, int narg, char **arg) :
     for (int k = 0; k < 4; k++) {
       line[k] = utils::numeric(FLERR, arg[4 + k], false, lmp);
       if (!std::isfinite(line[k]))
-        error->all(FLERR, "Compute brittle/pieces: line coordinate {} is not finite", arg[4 + k]);
+        BrittleHost::all(error, FLERR, "Compute brittle/pieces: line coordinate {} is not finite", arg[4 + k]);
     }
     if (line[0] == line[2] && line[1] == line[3])
-      error->all(FLERR, "Compute brittle/pieces: the line's two points coincide");
+      BrittleHost::all(error, FLERR, "Compute brittle/pieces: the line's two points coincide");
   } else
-    error->all(FLERR, "Illegal compute brittle/pieces command: expected 'compute ID group "
+    BrittleHost::all(error, FLERR, "Illegal compute brittle/pieces command: expected 'compute ID group "
                       "brittle/pieces groups G1 G2' or '... line x1 y1 x2 y2'");
-  if (atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "Compute brittle/pieces requires an atom style with bonds");
+  if (atom->molecular != BrittleHost::MOLECULAR)
+    BrittleHost::all(error, FLERR, "Compute brittle/pieces requires an atom style with bonds");
   vector = result;
 }
 

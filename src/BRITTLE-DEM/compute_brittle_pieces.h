@@ -26,13 +26,14 @@ ComputeStyle(brittle/pieces,ComputeBrittlePieces);
 #ifndef LMP_COMPUTE_BRITTLE_PIECES_H
 #define LMP_COMPUTE_BRITTLE_PIECES_H
 
+#include "brittle_host.h"
 #include "compute.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class ComputeBrittlePieces : public Compute {
+class ComputeBrittlePieces : public BrittleHost::Compute {
  public:
   ComputeBrittlePieces(class LAMMPS *, int, char **);
   ~ComputeBrittlePieces() override;

@@ -8,6 +8,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "update.h"
 
@@ -26,17 +27,17 @@ FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), power(0.0), restored(false), work_done(0.0)
 {
   if (narg != 5)
-    error->all(FLERR, "Illegal fix brittle/boundary command: expected "
+    BrittleHost::all(error, FLERR, "Illegal fix brittle/boundary command: expected "
                       "'fix ID group brittle/boundary vx vy' (a velocity or NULL each)");
   for (int c = 0; c < 2; c++) {
     held[c] = strcmp(arg[3 + c], "NULL") != 0;
     velocity[c] = held[c] ? utils::numeric(FLERR, arg[3 + c], false, lmp) : 0.0;
     if (!std::isfinite(velocity[c]))
-      error->all(FLERR, "Fix brittle/boundary: v{} = {} is not finite", c ? 'y' : 'x', arg[3 + c]);
+      BrittleHost::all(error, FLERR, "Fix brittle/boundary: v{} = {} is not finite", c ? 'y' : 'x', arg[3 + c]);
     reaction[c] = 0.0;
   }
   if (!held[0] && !held[1])
-    error->all(FLERR, "Fix brittle/boundary: vx and vy are both NULL, nothing is held");
+    BrittleHost::all(error, FLERR, "Fix brittle/boundary: vx and vy are both NULL, nothing is held");
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
@@ -74,7 +75,7 @@ void FixBrittleBoundary::setup(int)
   MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   for (int c = 0; c < 2; c++)
     if (held[c] && std::isfinite(all) && std::fabs(velocity[c]) * update->dt > all)
-      error->all(FLERR,
+      BrittleHost::all(error, FLERR, 
                  "Fix {} brittle/boundary: v{} = {} moves the group {:.3g} disk radii per time "
                  "step ({}); at most 1 is possible (|v| dt <= r = {})",
                  id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,

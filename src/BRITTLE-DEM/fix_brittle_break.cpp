@@ -19,7 +19,7 @@
 #include "force.h"
 #include "memory.h"
 #include "update.h"
-#include "utils.h"
+#include "brittle_host.h"
 
 #include <algorithm>
 #include <cmath>
@@ -63,13 +63,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     break_step(-1)
 {
   if (narg < 6)
-    error->all(FLERR, "Illegal fix brittle/break command: expected "
+    BrittleHost::all(error, FLERR, "Illegal fix brittle/break command: expected "
                       "'fix ID group brittle/break N kic K [keyword value ...]'");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nevery < 1) error->all(FLERR, "Fix brittle/break: N = {} must be >= 1", nevery);
+  if (nevery < 1) BrittleHost::all(error, FLERR, "Fix brittle/break: N = {} must be >= 1", nevery);
 
   const int ntypes = atom->nbondtypes;
-  if (ntypes < 1) error->all(FLERR, "Fix brittle/break: the system has no bond types");
+  if (ntypes < 1) BrittleHost::all(error, FLERR, "Fix brittle/break: the system has no bond types");
   memory->create(kic, ntypes + 1, "brittle/break:kic");
   memory->create(kic_eff, ntypes + 1, "brittle/break:kic_eff");
   for (int t = 0; t <= ntypes; t++) kic[t] = kic_eff[t] = -1.0;
@@ -79,13 +79,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const std::string key = arg[iarg];
     auto need = [&](int n) {
-      if (iarg + n >= narg) error->all(FLERR, "Fix brittle/break: keyword {} needs {} value(s)", key, n);
+      if (iarg + n >= narg) BrittleHost::all(error, FLERR, "Fix brittle/break: keyword {} needs {} value(s)", key, n);
     };
     if (key == "kic") {
       need(1);
       const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(v > 0.0) || !std::isfinite(v))
-        error->all(FLERR, "Fix brittle/break: kic = {} must be finite and > 0", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: kic = {} must be finite and > 0", arg[iarg + 1]);
       for (int t = 1; t <= ntypes; t++) kic[t] = v;
       iarg += 2;
     } else if (key == "kic/type") {
@@ -94,7 +94,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, lo, hi, error);
       const double v = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (!(v > 0.0) || !std::isfinite(v))
-        error->all(FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
       for (int t = lo; t <= hi; t++) kic[t] = v;
       iarg += 3;
     } else if (key == "lattice_factor") {
@@ -104,7 +104,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else {
         factor_value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
         if (!(factor_value > 0.0 && factor_value <= 2.0))
-          error->all(FLERR, "Fix brittle/break: lattice_factor {} must be none, auto or a value in "
+          BrittleHost::all(error, FLERR, "Fix brittle/break: lattice_factor {} must be none, auto or a value in "
                             "(0, 2]", arg[iarg + 1]);
       }
       iarg += 2;
@@ -112,13 +112,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       if (strcmp(arg[iarg + 1], "all") == 0) rule = ALL;
       else if (strcmp(arg[iarg + 1], "worst") == 0) rule = WORST;
-      else error->all(FLERR, "Fix brittle/break: rule must be all or worst, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: rule must be all or worst, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "contact") {
       need(1);
       if (strcmp(arg[iarg + 1], "yes") == 0) contact = 1;
       else if (strcmp(arg[iarg + 1], "no") == 0) contact = 0;
-      else error->all(FLERR, "Fix brittle/break: contact must be yes or no, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: contact must be yes or no, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "pairs") {
       need(1);
@@ -127,14 +127,14 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "tip") == 0) pairs = PairSet::TIP;
       else if (strcmp(arg[iarg + 1], "track") == 0) pairs = PairSet::TRACK;
       else
-        error->all(FLERR, "Fix brittle/break: pairs must be intact, any, tip or track, got {}", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: pairs must be intact, any, tip or track, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "tip_domain") {
       need(2);
       tip_size.r_in = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       tip_size.r_out = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (tip_size.r_in <= 0.0 || tip_size.r_out <= tip_size.r_in)
-        error->all(FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
+        BrittleHost::all(error, FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
     } else if (key == "file") {
@@ -147,15 +147,15 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "new") == 0) file_mode = FILE_NEW;
       else if (strcmp(arg[iarg + 1], "continue") == 0) file_mode = FILE_CONTINUE;
       else
-        error->all(FLERR, "Fix brittle/break: file/mode must be auto, new or continue, got {}",
+        BrittleHost::all(error, FLERR, "Fix brittle/break: file/mode must be auto, new or continue, got {}",
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR, "Fix brittle/break: unknown keyword {}", key);
+      BrittleHost::all(error, FLERR, "Fix brittle/break: unknown keyword {}", key);
   }
   for (int t = 1; t <= ntypes; t++)
     if (kic[t] <= 0.0)
-      error->all(FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
+      BrittleHost::all(error, FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
 
   if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
@@ -171,16 +171,16 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     restart_peratom = 1;
   }
   grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  if (tips) atom->add_callback(Atom::RESTART);
+  atom->add_callback(BrittleHost::GROW);
+  if (tips) atom->add_callback(BrittleHost::RESTART);
   for (int i = 0; i < atom->nmax; i++) peratom[i][0] = peratom[i][1] = 0.0;
   for (double &s : stats) s = 0.0;
 }
 
 FixBrittleBreak::~FixBrittleBreak()
 {
-  atom->delete_callback(id, Atom::GROW);
-  if (tips) atom->delete_callback(id, Atom::RESTART);
+  atom->delete_callback(id, BrittleHost::GROW);
+  if (tips) atom->delete_callback(id, BrittleHost::RESTART);
   memory->destroy(reference);
   memory->destroy(kic);
   memory->destroy(kic_eff);
@@ -196,7 +196,7 @@ int FixBrittleBreak::setmask()
 void FixBrittleBreak::init()
 {
   bond = BondBrittle::of(lmp);
-  if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
+  if (!bond) BrittleHost::all(error, FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
   for (int t = 1; t <= atom->nbondtypes; t++) {
@@ -237,7 +237,7 @@ void FixBrittleBreak::open_record()
     if (FILE *old = fopen(name, "r")) {
       const std::string tmp = record_path + ".tmp";
       FILE *out = fopen(tmp.c_str(), "w");
-      if (!out) error->one(FLERR, "Fix brittle/break: cannot write {}", tmp);
+      if (!out) BrittleHost::one(error, FLERR, "Fix brittle/break: cannot write {}", tmp);
       char line[1024];
       while (fgets(line, sizeof(line), old)) {
         const bool comment = line[0] == '#';
@@ -251,7 +251,7 @@ void FixBrittleBreak::open_record()
       fclose(old);
       fclose(out);
       if (std::rename(tmp.c_str(), name) != 0)
-        error->one(FLERR, "Fix brittle/break: cannot replace rupture file {}", name);
+        BrittleHost::one(error, FLERR, "Fix brittle/break: cannot replace rupture file {}", name);
       record = fopen(name, "a");
     }
   }
@@ -262,7 +262,7 @@ void FixBrittleBreak::open_record()
             "# disk: the disk of the pair that reached K_IC; other: the partner of its other bond\n",
             record);
   }
-  if (!record) error->one(FLERR, "Fix brittle/break: cannot open rupture file {}", name);
+  if (!record) BrittleHost::one(error, FLERR, "Fix brittle/break: cannot open rupture file {}", name);
   if (keep)
     utils::logmesg(lmp, "Fix brittle/break: rupture file {} continued at step {}: {} records "
                         "kept, {} later ones dropped\n", name, update->ntimestep, kept, dropped);
@@ -382,19 +382,19 @@ void FixBrittleBreak::warn_about_lattice()
   MPI_Allreduce(ids, top, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   if (comm->me != 0) return;
   if (never)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} bonds (e.g. {}-{}) are in no pair of adjacent bonds (60 "
                    "degrees apart) at either end, so the criterion never breaks them: a disk with "
                    "a single bond, a chain, or a dangling disk",
                    never, example.first, example.second);
   if (sum[0] > 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} disks (e.g. {}) have more than 6 bonds (up to {}): the "
                    "criterion assumes the hexagonal lattice's 6 neighbours; are atoms overlapping "
                    "or duplicated?",
                    (bigint) sum[0], top[0], (int) sum[2]);
   if (sum[1] > 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} pairs of bonds of a disk (e.g. disk {}) point the same "
                    "way (within {:.0f} degrees): overlapping or duplicate atoms",
                    (bigint) sum[1], top[1], 0.5 * ADJACENT_TOLERANCE * 180.0 / PI);
@@ -548,7 +548,7 @@ void FixBrittleBreak::set_reference()
   double most = 0.0;
   MPI_Allreduce(&strain, &most, 1, MPI_DOUBLE, MPI_MAX, world);
   if (most > LOADED_STRAIN && comm->me == 0)
-    error->warning(FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
+    BrittleHost::warning(error, FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
                           "lattice at rest, but its bonds are strained (largest normal strain {:.3g}), so the "
                           "tips will not see that load. Start from the unloaded lattice, or continue a loaded "
                           "run from a restart file (data files do not keep the reference positions)", most);
@@ -754,12 +754,12 @@ void FixBrittleBreak::restart(char *buf)
   if (!tips) return;
   std::memcpy(v, buf, 2 * sizeof(double));
   if (v[1] < 2.0)
-    error->all(FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
+    BrittleHost::all(error, FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
                       "positions, tip lines): it was written with another pairs setting");
   std::memcpy(v, buf, 4 * sizeof(double));
   reference_set = v[2] != 0.0;
   const int nlines = (int) v[3];
-  if (v[1] != 2.0 + 6.0 * nlines) error->all(FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
+  if (v[1] != 2.0 + 6.0 * nlines) BrittleHost::all(error, FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
   std::vector<double> lines(6 * (size_t) nlines);
   std::memcpy(lines.data(), buf + 4 * sizeof(double), lines.size() * sizeof(double));
   tips->restore_lines(lines.data(), nlines);

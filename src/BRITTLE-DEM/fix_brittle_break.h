@@ -14,6 +14,7 @@ FixStyle(brittle/break,FixBrittleBreak);
 #ifndef LMP_FIX_BRITTLE_BREAK_H
 #define LMP_FIX_BRITTLE_BREAK_H
 
+#include "brittle_host.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_state.h"
 #include "brittle_tip_rule.h"

@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
@@ -23,20 +24,20 @@ FixBrittleContinue::FixBrittleContinue(LAMMPS *lmp, int narg, char **arg) :
     from_data(false), restored_digest_known(false), saved_step(-1), data_digest(0),
     restored_digest(0), run_end_step(-1), run_end_digest(0)
 {
-  if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
+  if (narg != 3) BrittleHost::all(error, FLERR, "Illegal fix {} command: it takes no arguments", style);
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  maxexchange = NVALUES;
+  BrittleHost::set_maxexchange(this, NVALUES);
   grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
+  atom->add_callback(BrittleHost::GROW);
+  atom->add_callback(BrittleHost::RESTART);
 }
 
 FixBrittleContinue::~FixBrittleContinue()
 {
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
+  atom->delete_callback(id, BrittleHost::GROW);
+  atom->delete_callback(id, BrittleHost::RESTART);
   memory->destroy(saved);
 }
 

@@ -6,6 +6,7 @@
 #include "fix_brittle_dissipation.h"
 
 #include "bond_brittle.h"
+#include "brittle_host.h"
 #include "error.h"
 
 using namespace LAMMPS_NS;
@@ -14,7 +15,7 @@ using namespace FixConst;
 FixBrittleDissipation::FixBrittleDissipation(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg)
 {
-  if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
+  if (narg != 3) BrittleHost::all(error, FLERR, "Illegal fix {} command: it takes no arguments", style);
 }
 
 int FixBrittleDissipation::setmask()

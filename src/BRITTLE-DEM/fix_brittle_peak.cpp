@@ -5,6 +5,7 @@
 #include "fix_brittle_peak.h"
 
 #include "comm.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "input.h"
 #include "modify.h"
@@ -25,11 +26,11 @@ FixBrittlePeak::FixBrittlePeak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ivariable(-1), last(0.0), peak(0.0), peak_step(-1), sampled(0)
 {
   if (narg != 5)
-    error->all(FLERR, "Illegal fix brittle/peak command: expected 'fix ID group brittle/peak N v_name'");
+    BrittleHost::all(error, FLERR, "Illegal fix brittle/peak command: expected 'fix ID group brittle/peak N v_name'");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nevery < 1) error->all(FLERR, "Fix brittle/peak: N = {} must be >= 1", arg[3]);
+  if (nevery < 1) BrittleHost::all(error, FLERR, "Fix brittle/peak: N = {} must be >= 1", arg[3]);
   if (strncmp(arg[4], "v_", 2) != 0 || arg[4][2] == '\0')
-    error->all(FLERR, "Fix brittle/peak: the value must be an equal-style variable v_name, got {}",
+    BrittleHost::all(error, FLERR, "Fix brittle/peak: the value must be an equal-style variable v_name, got {}",
                arg[4]);
   name = arg[4] + 2;
   vector_flag = 1;
@@ -46,10 +47,10 @@ int FixBrittlePeak::setmask()
 
 void FixBrittlePeak::init()
 {
-  ivariable = input->variable->find(name.c_str());
-  if (ivariable < 0) error->all(FLERR, "Fix brittle/peak: variable {} does not exist", name);
+  ivariable = BrittleHost::find_variable(input->variable, name);
+  if (ivariable < 0) BrittleHost::all(error, FLERR, "Fix brittle/peak: variable {} does not exist", name);
   if (!input->variable->equalstyle(ivariable))
-    error->all(FLERR, "Fix brittle/peak: variable {} is not equal-style", name);
+    BrittleHost::all(error, FLERR, "Fix brittle/peak: variable {} is not equal-style", name);
 }
 
 // the setup's value counts: a run that starts at its peak has it. Off a
@@ -76,7 +77,7 @@ void FixBrittlePeak::sample()
   last = input->variable->compute_equal(ivariable);
   modify->addstep_compute(next_sample());
   if (!std::isfinite(last))
-    error->all(FLERR, "Fix brittle/peak: variable {} is {} at step {}", name, last,
+    BrittleHost::all(error, FLERR, "Fix brittle/peak: variable {} is {} at step {}", name, last,
                update->ntimestep);
   if (!sampled || last > peak) {
     peak = last;

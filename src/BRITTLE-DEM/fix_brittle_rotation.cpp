@@ -9,6 +9,7 @@
 #include "brittle_contact_law.h"
 #include "brittle_id_lookup.h"
 #include "comm.h"
+#include "brittle_host.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -25,17 +26,17 @@ using namespace FixConst;
 FixBrittleRotation::FixBrittleRotation(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), bond(nullptr), width(0), seen_tag(nullptr), seen_partners(nullptr)
 {
-  if (narg != 3) error->all(FLERR, "Illegal fix {} command: it takes no arguments", style);
-  if (!atom->omega_flag) error->all(FLERR, "Fix {} requires atom attribute omega", style);
+  if (narg != 3) BrittleHost::all(error, FLERR, "Illegal fix {} command: it takes no arguments", style);
+  if (!atom->omega_flag) BrittleHost::all(error, FLERR, "Fix {} requires atom attribute omega", style);
   comm_forward = 1;
   create_attribute = 1;
   allocate_ids(atom->nmax);
-  atom->add_callback(Atom::GROW);
+  atom->add_callback(BrittleHost::GROW);
 }
 
 FixBrittleRotation::~FixBrittleRotation()
 {
-  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, BrittleHost::GROW);
   memory->destroy(seen_tag);
   memory->destroy(seen_partners);
 }
@@ -49,7 +50,7 @@ void FixBrittleRotation::allocate_ids(int nmax)
   memory->create(seen_tag, nmax, "brittle/rotation:seen_tag");
   memory->create(seen_partners, nmax, width, "brittle/rotation:seen_partners");
   for (int i = 0; i < nmax; i++) seen_tag[i] = 0;
-  maxexchange = 1 + width;
+  BrittleHost::set_maxexchange(this, 1 + width);
 }
 
 /* ----------------------------------------------------------------------
@@ -156,7 +157,7 @@ int FixBrittleRotation::setmask()
 
 void FixBrittleRotation::init()
 {
-  if (!state.bind(lmp)) error->all(FLERR, "Fix {} needs the per-atom state of bond brittle", style);
+  if (!state.bind(lmp)) BrittleHost::all(error, FLERR, "Fix {} needs the per-atom state of bond brittle", style);
   bond = BondBrittle::of(lmp);
 }
 
@@ -220,7 +221,7 @@ void FixBrittleRotation::stop_if_not_finite(int nbad, const tagint *bad)
   std::string ids;
   for (int k = 0; k < std::min(nbad, 5); k++) ids += " " + std::to_string(bad[k]);
   if (nbad > 5) ids += " ...";
-  error->one(FLERR,
+  BrittleHost::one(error, FLERR, 
              "Bond brittle: unstable run at step {}: non-finite position, velocity, force or "
              "torque, or a disk moving its radius or turning 1 rad in one step, on {} atom(s), "
              "IDs{}: the time step is probably too large for the bond stiffness (see the "

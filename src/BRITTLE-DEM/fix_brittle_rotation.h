@@ -21,6 +21,7 @@ FixStyle(BRITTLE/ROTATION,FixBrittleRotation);
 #ifndef LMP_FIX_BRITTLE_ROTATION_H
 #define LMP_FIX_BRITTLE_ROTATION_H
 
+#include "brittle_host.h"
 #include "brittle_integrator_check.h"
 #include "brittle_state.h"
 #include "fix.h"
