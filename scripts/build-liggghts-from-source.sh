@@ -73,12 +73,15 @@ grep -q 'static_cast< std::ostringstream & >' "$src/utils.h" && perl -0pi -e 's/
 grep -q 'numneigh > 0' "$src/finish.cpp" && sed -i 's/if (neighbor->lists\[m\]->numneigh > 0) {/if (neighbor->lists[m]->numneigh != NULL) {/' "$src/finish.cpp" || true
 #  - dump mesh/vtk includes VTK unconditionally; this build has no VTK
 rm -f "$src/dump_mesh_vtk.cpp" "$src/dump_mesh_vtk.h"
-# the one input-parser backport: the format of an immediate variable,
-# $(expr:%.6g), of LAMMPS since 2016, which the decks' print lines use
-if ! grep -q 'BRITTLE-DEM: immediate format' "$src/input.cpp"; then
-  perl -0pi -e 's/(        beyond = ptr \+ strlen\(var\) \+ 3;\n)(        sprintf\(immediate,"%.20g",variable->compute_equal\(var\)\);)/$1        \/\/ BRITTLE-DEM: immediate format \$(expr:%fmt), as LAMMPS 2021\n        char fmtstr[64] = "%.20g";\n        char *fmtflag = strrchr(var, \x27:\x27);\n        if (fmtflag && fmtflag[1] == \x27%\x27) { strncpy(fmtstr, &fmtflag[1], sizeof(fmtstr) - 1); *fmtflag = \x27\\0\x27; }\n        snprintf(immediate,256,fmtstr,variable->compute_equal(var));/' "$src/input.cpp"
-  grep -q 'BRITTLE-DEM: immediate format' "$src/input.cpp" || die "the immediate-format backport does not apply to $src/input.cpp"
-fi
+# two backports to LIGGGHTS's input parser, of features of LAMMPS since
+# 2014/2016 that the decks use (src/BRITTLE-DEM/liggghts/patches):
+#   input-immediate-format:   $(expr:%.6g), an immediate variable's format
+#   variable-boolean-strings: words compared by == and != in if conditions
+for p in "$here"/src/BRITTLE-DEM/liggghts/patches/*.patch; do
+  if ! patch -d "$tree" -p1 -R -s -f --dry-run < "$p" > /dev/null 2>&1; then
+    patch -d "$tree" -p1 -s -N < "$p" || die "the LIGGGHTS patch $(basename "$p") does not apply"
+  fi
+done
 cholmod_inc= ; cholmod_def= ; cholmod_lib=
 if [ -f /usr/include/suitesparse/cholmod.h ]; then
   cholmod_inc=-I/usr/include/suitesparse; cholmod_def=-DBRITTLE_DEM_CHOLMOD; cholmod_lib=-lcholmod

@@ -14,6 +14,7 @@
 #include "group.h"
 #include "input.h"
 #include "lammps.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "special.h"
 
@@ -154,8 +155,8 @@ void BrittleHostCreateBox::command(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    brittle/host/pair_zero CUTOFF: LAMMPS's pair_style zero CUTOFF makes the
-   ghost cutoff CUTOFF + skin; here there is no pair style, and the ghost
-   cutoff is set to that
+   ghost cutoff CUTOFF + skin and the atom sort bins half of that; here
+   there is no pair style, and both are set to those
 ------------------------------------------------------------------------- */
 
 void BrittleHostPairZero::command(int narg, char **arg)
@@ -163,4 +164,40 @@ void BrittleHostPairZero::command(int narg, char **arg)
   if (narg < 1) BrittleHost::all(error, FLERR, "Illegal brittle/host/pair_zero command");
   const double cut = utils::numeric(FLERR, arg[0], false, lmp);
   comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
+  // the sort bins: LAMMPS takes half the neighbor cutoff (CUTOFF + skin);
+  // LIGGGHTS, with no pair style, would take 0 and stop
+  // (Atom's bin size is private: atom_modify sets it, at the same frequency)
+  if (atom->sortfreq > 0)
+    BrittleHost::command(input, fmt::format("atom_modify sort {} {:.17g}", atom->sortfreq,
+                                            0.5 * (cut + neighbor->skin)));
+}
+
+/* ----------------------------------------------------------------------
+   brittle/host/thermo_style STYLE keywords: LIGGGHTS's thermo has no
+   ebond, pxx, pyy, pzz, pxy, pxz, pyz; they become computes pe bond and
+   pressure (of a compute temp), made once
+------------------------------------------------------------------------- */
+
+void BrittleHostThermoStyle::command(int narg, char **arg)
+{
+  static const char *const PRESSURE[] = {"pxx", "pyy", "pzz", "pxy", "pxz", "pyz"};
+  std::string line = "thermo_style";
+  for (int i = 0; i < narg; i++) {
+    std::string word = arg[i];
+    if (word == "ebond") {
+      if (modify->find_compute((char *) "brittle_host_ebond") < 0)
+        BrittleHost::command(input, "compute brittle_host_ebond all pe bond");
+      word = "c_brittle_host_ebond";
+    }
+    for (int k = 0; k < 6; k++)
+      if (word == PRESSURE[k]) {
+        if (modify->find_compute((char *) "brittle_host_press") < 0) {
+          BrittleHost::command(input, "compute brittle_host_temp all temp");
+          BrittleHost::command(input, "compute brittle_host_press all pressure brittle_host_temp");
+        }
+        word = fmt::format("c_brittle_host_press[{}]", k + 1);
+      }
+    line += " " + word;
+  }
+  BrittleHost::command(input, line);
 }

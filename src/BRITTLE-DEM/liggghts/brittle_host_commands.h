@@ -10,6 +10,9 @@
      brittle/host/pair_zero CUTOFF              no pair style (LIGGGHTS has no pair
                                                 zero): the ghost cutoff CUTOFF + skin
      brittle/host/none ...                      does nothing (pair_coeff of pair zero)
+     brittle/host/thermo_style custom ...       thermo_style with LAMMPS's keywords ebond
+                                                and pxx ... pyz, which LIGGGHTS lacks, as
+                                                computes pe bond and pressure
 ------------------------------------------------------------------------- */
 
 #ifdef COMMAND_CLASS
@@ -19,6 +22,7 @@ CommandStyle(comm_modify,BrittleHostCommModify)
 CommandStyle(brittle/host/create_box,BrittleHostCreateBox)
 CommandStyle(brittle/host/pair_zero,BrittleHostPairZero)
 CommandStyle(brittle/host/none,BrittleHostNone)
+CommandStyle(brittle/host/thermo_style,BrittleHostThermoStyle)
 
 #else
 
@@ -47,6 +51,11 @@ class BrittleHostCreateBox : public Command {
 class BrittleHostPairZero : public Command {
  public:
   BrittleHostPairZero(class LAMMPS *lmp) : Command(lmp) {}
+  void command(int, char **);
+};
+class BrittleHostThermoStyle : public Command {
+ public:
+  BrittleHostThermoStyle(class LAMMPS *lmp) : Command(lmp) {}
   void command(int, char **);
 };
 class BrittleHostNone : public Command {
