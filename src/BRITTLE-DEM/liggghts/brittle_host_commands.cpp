@@ -181,9 +181,10 @@ void BrittleHostPairZero::command(int narg, char **arg)
 void BrittleHostThermoStyle::command(int narg, char **arg)
 {
   static const char *const PRESSURE[] = {"pxx", "pyy", "pzz", "pxy", "pxz", "pyz"};
+  // (the commands below reuse the storage of arg)
+  const std::vector<std::string> words(arg, arg + narg);
   std::string line = "thermo_style";
-  for (int i = 0; i < narg; i++) {
-    std::string word = arg[i];
+  for (std::string word : words) {
     if (word == "ebond") {
       if (modify->find_compute((char *) "brittle_host_ebond") < 0)
         BrittleHost::command(input, "compute brittle_host_ebond all pe bond");
