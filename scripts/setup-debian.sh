@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install every Debian package BRITTLE-DEM needs, and enable source packages
 # (deb-src) derived from this system's own apt sources, so the build can
-# fetch Debian's LAMMPS source of the installed version.
+# fetch Debian's LAMMPS source of the installed version (and Debian's
+# liggghts source: scripts/build-liggghts-from-source.sh, which needs
+# libfmt-dev and patch).
 set -euo pipefail
 [ "$(id -u)" -eq 0 ] || { echo "setup-debian.sh: run as root" >&2; exit 1; }
 
@@ -34,4 +36,5 @@ apt-get update -q
 apt-get install -y -q --no-install-recommends \
   lammps liblammps-dev python3-lammps libopenmpi-dev openmpi-bin \
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread cmake g++ make pkg-config dpkg-dev \
-  libgtest-dev googletest python3 python3-numpy python3-matplotlib python3-scipy
+  libgtest-dev googletest python3 python3-numpy python3-matplotlib python3-scipy \
+  libfmt-dev patch

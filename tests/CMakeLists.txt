@@ -249,6 +249,16 @@ if(python_found AND BRITTLE_DEM_SOURCE_LAMMPS)
       $<TARGET_FILE:brittledem_plugin> ${BRITTLE_DEM_SOURCE_LAMMPS} ${CMAKE_SOURCE_DIR})
   set_tests_properties(lammps_built_from_source PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# LIGGGHTS-PUBLIC 3.8 built from Debian's source with the package (issue
+# 21): configure with -D BRITTLE_DEM_SOURCE_LIGGGHTS=DIR after
+# scripts/build-liggghts-from-source.sh DIR
+set(BRITTLE_DEM_SOURCE_LIGGGHTS "" CACHE PATH "build of scripts/build-liggghts-from-source.sh, to test")
+if(python_found AND BRITTLE_DEM_SOURCE_LIGGGHTS)
+  add_test(NAME liggghts_built_from_source
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts.py ${LMP}
+      ${BRITTLE_DEM_SOURCE_LIGGGHTS} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(liggghts_built_from_source PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
 # pairs tip against the paper's pairs intact at lattice angles (issue 14)
 if(python_found)
   add_test(NAME orientation_pairs_tip
