@@ -207,6 +207,19 @@ inline void add_fix(LAMMPS_NS::Modify *modify, const std::string &line)
 #endif
 }
 
+// a pair style that computes nothing, of cutoff CUT (LAMMPS: pair_style
+// zero; LIGGGHTS has none: no pair style, the ghost cutoff and sort bins
+// that pair zero would make, src/BRITTLE-DEM/liggghts/brittle_host_commands.h)
+inline void pair_zero(LAMMPS_NS::Input *input, double cut)
+{
+#ifndef BRITTLE_HOST_LIGGGHTS
+  command(input, fmt::format("pair_style zero {:.17g}", cut));
+  command(input, "pair_coeff * *");
+#else
+  command(input, fmt::format("brittle/host/pair_zero {:.17g}", cut));
+#endif
+}
+
 // the index of a variable, -1 if none (LIGGGHTS: Variable::find(char *))
 inline int find_variable(LAMMPS_NS::Variable *variable, const std::string &name)
 {

@@ -217,8 +217,7 @@ void BrittleLattice::command(int narg, char **arg)
                domain->boxlo[2], domain->boxhi[2], d, d);
   // create_bonds needs a pair cutoff beyond the bonds: a pair style that computes nothing
   if (!force->pair) {
-    BrittleHost::command(input, fmt::format("pair_style zero {:.17g}", 1.5 * d));
-    BrittleHost::command(input, "pair_coeff * *");
+    BrittleHost::pair_zero(input, 1.5 * d);
   }
 
   // the disks: create_atoms on a lattice of this command's own, so the
