@@ -159,7 +159,8 @@ class Compute : public LAMMPS_NS::Compute {
  private:
   static int &first_arg()
   {
-    static int iarg = 3;
+    static int iarg;
+    iarg = 3;    // (LIGGGHTS's Compute reads from it and advances it)
     return iarg;
   }
 };

@@ -7,7 +7,6 @@
 #include "atom.h"
 #include "bond_brittle.h"
 #include "brittle_timestep.h"
-#include "brittle_host.h"
 #include "error.h"
 #include "fix_brittle_boundary.h"
 #include "fix_brittle_break.h"
@@ -24,7 +23,7 @@ constexpr int NTERMS = 7;
 ComputeBrittleEnergy::ComputeBrittleEnergy(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr)
 {
-  if (narg != 3) BrittleHost::all(error, FLERR, "Compute brittle/energy takes no arguments");
+  if (narg != 3) error->all(FLERR, "Compute brittle/energy takes no arguments");
   scalar_flag = vector_flag = 1;
   size_vector = NTERMS;
   extscalar = extvector = 1;
@@ -41,7 +40,7 @@ ComputeBrittleEnergy::~ComputeBrittleEnergy()
 void ComputeBrittleEnergy::init()
 {
   bond = BondBrittle::of(lmp);
-  if (!bond) BrittleHost::all(error, FLERR, "Compute brittle/energy requires bond_style brittle");
+  if (!bond) error->all(FLERR, "Compute brittle/energy requires bond_style brittle");
   bond->request_energy_accounting();
 }
 
@@ -49,7 +48,7 @@ void ComputeBrittleEnergy::compute_vector()
 {
   invoked_vector = update->ntimestep;
   if (update->eflag_global != invoked_vector)
-    BrittleHost::all(error, FLERR, "Compute brittle/energy: energy was not tallied on needed timestep");
+    error->all(FLERR, "Compute brittle/energy: energy was not tallied on needed timestep");
 
   // a fix that asks at the end of a step, before fix BRITTLE/DISSIPATION booked it
   if (update->whichflag == 1 && !update->setupflag) bond->book_dissipation();

@@ -19,7 +19,7 @@
 #include "force.h"
 #include "memory.h"
 #include "update.h"
-#include "brittle_host.h"
+#include "utils.h"
 
 #include <algorithm>
 #include <cmath>
@@ -63,13 +63,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     break_step(-1)
 {
   if (narg < 6)
-    BrittleHost::all(error, FLERR, "Illegal fix brittle/break command: expected "
+    error->all(FLERR, "Illegal fix brittle/break command: expected "
                       "'fix ID group brittle/break N kic K [keyword value ...]'");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery < 1) BrittleHost::all(error, FLERR, "Fix brittle/break: N = {} must be >= 1", nevery);
 
   const int ntypes = atom->nbondtypes;
-  if (ntypes < 1) BrittleHost::all(error, FLERR, "Fix brittle/break: the system has no bond types");
+  if (ntypes < 1) error->all(FLERR, "Fix brittle/break: the system has no bond types");
   memory->create(kic, ntypes + 1, "brittle/break:kic");
   memory->create(kic_eff, ntypes + 1, "brittle/break:kic_eff");
   for (int t = 0; t <= ntypes; t++) kic[t] = kic_eff[t] = -1.0;
@@ -196,7 +196,7 @@ int FixBrittleBreak::setmask()
 void FixBrittleBreak::init()
 {
   bond = BondBrittle::of(lmp);
-  if (!bond) BrittleHost::all(error, FLERR, "Fix brittle/break requires bond_style brittle");
+  if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
   for (int t = 1; t <= atom->nbondtypes; t++) {
@@ -754,12 +754,12 @@ void FixBrittleBreak::restart(char *buf)
   if (!tips) return;
   std::memcpy(v, buf, 2 * sizeof(double));
   if (v[1] < 2.0)
-    BrittleHost::all(error, FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
+    error->all(FLERR, "Fix brittle/break: the restart file has no pairs track state (reference "
                       "positions, tip lines): it was written with another pairs setting");
   std::memcpy(v, buf, 4 * sizeof(double));
   reference_set = v[2] != 0.0;
   const int nlines = (int) v[3];
-  if (v[1] != 2.0 + 6.0 * nlines) BrittleHost::all(error, FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
+  if (v[1] != 2.0 + 6.0 * nlines) error->all(FLERR, "Fix brittle/break: damaged pairs track state in the restart file");
   std::vector<double> lines(6 * (size_t) nlines);
   std::memcpy(lines.data(), buf + 4 * sizeof(double), lines.size() * sizeof(double));
   tips->restore_lines(lines.data(), nlines);

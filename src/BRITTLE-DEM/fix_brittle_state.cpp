@@ -8,7 +8,6 @@
 #include "atom.h"
 #include "brittle_state.h"
 #include "comm.h"
-#include "brittle_host.h"
 #include "error.h"
 #include "fix_brittle_continue.h"
 #include "fmt/format.h"
@@ -126,11 +125,11 @@ void FixBrittleState::read_data_header(char *line)
   int nslots = 0;
   const std::string format = std::string(" %" SCNd64 " ") + SECTION + " lines, %d slots";
   if (std::sscanf(line, format.c_str(), &lines, &nslots) != 2 || lines < 0 || nslots < 1)
-    BrittleHost::all(error, FLERR, "Bond brittle: cannot read the data file's header line '{}': expected "
+    error->all(FLERR, "Bond brittle: cannot read the data file's header line '{}': expected "
                       "'N {} lines, S slots per atom'",
                utils::trim(line), SECTION);
   if (nslots > slots())
-    BrittleHost::all(error, FLERR, "Bond brittle: the data file's {} section holds {} state slots per atom, "
+    error->all(FLERR, "Bond brittle: the data file's {} section holds {} state slots per atom, "
                       "bond_style brittle here has {}: use 'bond_style brittle slots {}' before "
                       "read_data",
                SECTION, nslots, slots(), nslots);
@@ -144,7 +143,7 @@ bigint FixBrittleState::read_data_skip_lines(char *keyword)
 {
   if (!ours(keyword)) return FixPropertyAtom::read_data_skip_lines(keyword);
   if (announced_lines < 0)
-    BrittleHost::all(error, FLERR, "Bond brittle: the data file has a {} section, but read_data did not "
+    error->all(FLERR, "Bond brittle: the data file has a {} section, but read_data did not "
                       "pass its header line to fix {}: use '{}'",
                SECTION, BrittleState::FIX_ID, read_command());
   return announced_lines;
@@ -156,7 +155,7 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     FixPropertyAtom::read_data_section(keyword, n, buf, id_offset);
     return;
   }
-  const bool mapped = atom->map_style != BrittleHost::MAP_NONE;
+  const bool mapped = atom->map_style != Atom::MAP_NONE;
   if (!mapped) {
     atom->map_init();
     atom->map_set();
@@ -174,7 +173,7 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
   if (lines_read == announced_lines) check_complete();
   if (!mapped) {
     atom->map_delete();
-    atom->map_style = BrittleHost::MAP_NONE;
+    atom->map_style = Atom::MAP_NONE;
   }
 }
 
@@ -198,15 +197,15 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   }
   if (!ok || !in.at_end() || flags < INT32_MIN || flags > INT32_MAX || partner > INT32_MAX ||
       partner < BrittleState::GONE_PARTNER)
-    BrittleHost::all(error, FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
                       "'atom-ID 0 theta{}', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'",
                utils::trim(line), SECTION, file_has_forces ? " fx fy fz tx ty tz" : "");
   const long long tag = id + id_offset;
   if (tag <= 0 || tag > atom->map_tag_max)
-    BrittleHost::all(error, FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
+    error->all(FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
                       "the data file", tag, SECTION);
   if (s > announced_slots)
-    BrittleHost::all(error, FLERR, "Bond brittle: line '{}' of the data file's {} section names slot {}, "
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section names slot {}, "
                       "beyond the {} slots of its header line",
                utils::trim(line), SECTION, s, announced_slots);
   const int i = atom->map((tagint) tag);
@@ -241,7 +240,7 @@ void FixBrittleState::check_complete()
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   const bigint expected = (announced_lines - 1) / want;
   if (any[0] || atoms != expected || (announced_lines - 1) % want)
-    BrittleHost::all(error, FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
+    error->all(FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
                       "line wrong: {} lines for {} slots per atom should describe {} atoms with "
                       "{} lines each, but {} atoms have lines{}",
                SECTION, announced_lines, announced_slots, expected, want, atoms,
@@ -261,7 +260,7 @@ void FixBrittleState::read_forces_line(char *line)
     file_has_forces = true;
     file_digest = d;
   } else {
-    BrittleHost::all(error, FLERR, "Bond brittle: line '{}' of the data file's {} section is neither "
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is neither "
                       "'forces yes DIGEST' nor 'forces no'",
                utils::trim(line), SECTION);
   }
