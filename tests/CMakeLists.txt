@@ -256,7 +256,7 @@ set(BRITTLE_DEM_SOURCE_LIGGGHTS "" CACHE PATH "build of scripts/build-liggghts-f
 if(python_found AND BRITTLE_DEM_SOURCE_LIGGGHTS)
   add_test(NAME liggghts_built_from_source
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts.py ${LMP}
-      ${BRITTLE_DEM_SOURCE_LIGGGHTS} ${CMAKE_SOURCE_DIR})
+      ${BRITTLE_DEM_SOURCE_LIGGGHTS} ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(liggghts_built_from_source PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # pairs tip against the paper's pairs intact at lattice angles (issue 14)

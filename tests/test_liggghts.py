@@ -7,8 +7,9 @@ the launcher on Debian's LAMMPS: the elastic example's printed E and nu
 equal, the L/d 11 middle-crack panel's Sigma_max within 1e-6 relative (and
 the same first-rupture load and step count).
 
-    test_liggghts.py LAUNCHER CACHE SOURCE_DIR
-(CACHE: scripts/build-liggghts-from-source.sh's directory)
+    test_liggghts.py LAUNCHER CACHE SOURCE_DIR [MPIEXEC]
+(CACHE: scripts/build-liggghts-from-source.sh's directory; with MPIEXEC the
+panel also runs in LIGGGHTS on 2 ranks, within 1e-6 of LAMMPS's too)
 """
 import os
 import re
@@ -16,6 +17,7 @@ import subprocess
 import sys
 
 launcher, cache, src = (os.path.abspath(a) for a in sys.argv[1:4])
+mpiexec = sys.argv[4] if len(sys.argv) > 4 else None
 liggghts = os.path.join(cache, "bin", "lmp_liggghts")
 failures = []
 
@@ -26,8 +28,10 @@ def check(ok, what):
         failures.append(what)
 
 
-def run(exe, deck, *pairs):
+def run(exe, deck, *pairs, ranks=1):
     cmd = [exe, "-in", os.path.basename(deck), "-log", "none"]
+    if ranks > 1:
+        cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
     for k, v in pairs:
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=os.path.dirname(deck), capture_output=True, text=True)
@@ -77,6 +81,13 @@ first = lambda out: lines(out, "panel: at the first rupture")
 steps = lambda out: [l.split(":")[2] for l in lines(out, "panel: scene")]
 check(first(ref) == first(got), "MT L/d 11 panel: the same load at the first rupture")
 check(steps(ref) == steps(got), "MT L/d 11 panel: the same disks and steps (fix halt at the same step)")
+if mpiexec:
+    got2 = run(liggghts, panel, ("host", "liggghts"), *pairs, ranks=2)
+    s2 = sigma(got2)
+    rel2 = abs(s2 / s_ref - 1.0)
+    print(f"  LIGGGHTS on 2 ranks {s2:.17g}, relative difference {rel2:.2e}")
+    check(rel2 <= 1e-6, "MT L/d 11 panel, LIGGGHTS on 2 ranks: Sigma_max within 1e-6 relative of LAMMPS's")
+    check(steps(ref) == steps(got2), "MT L/d 11 panel, LIGGGHTS on 2 ranks: the same disks and steps")
 
 if failures:
     print(f"FAIL  {len(failures)} check(s) failed")

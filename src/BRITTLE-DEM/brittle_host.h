@@ -50,11 +50,6 @@
 #include <cstdlib>
 #include <cstring>
 
-// LIGGGHTS's Fix and Compute name the forward communication of the older
-// LAMMPS (pack_comm/unpack_comm); LAMMPS 2021 calls it pack_forward_comm
-#define pack_forward_comm pack_comm
-#define unpack_forward_comm unpack_comm
-
 // Bond::ev_init of LAMMPS 2021 (a protected member there), as LIGGGHTS's
 // bond styles begin compute()
 #define ev_init(eflag, vflag) \
@@ -69,6 +64,26 @@
 #define BRITTLE_HOST_OVERRIDE override
 #else
 #define BRITTLE_HOST_OVERRIDE
+#endif
+
+// Forward communication of a fix or compute: LAMMPS 2021 calls its
+// pack_forward_comm/unpack_forward_comm, and takes from pack_forward_comm
+// the number of values it packed in all. LIGGGHTS calls pack_comm/
+// unpack_comm, and takes from pack_comm the number per atom (it sends
+// that times the atoms). A class declares BRITTLE_HOST_FORWARD_COMM after
+// its two LAMMPS members (marked BRITTLE_HOST_OVERRIDE): nothing in
+// LAMMPS; in LIGGGHTS the two members of LIGGGHTS's names, which call them
+// and give comm_forward per atom (what the package's classes pack).
+#ifndef BRITTLE_HOST_LIGGGHTS
+#define BRITTLE_HOST_FORWARD_COMM
+#else
+#define BRITTLE_HOST_FORWARD_COMM                                          \
+  int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)     \
+  {                                                                        \
+    pack_forward_comm(n, list, buf, pbc_flag, pbc);                        \
+    return comm_forward;                                                   \
+  }                                                                        \
+  void unpack_comm(int n, int first, double *buf) { unpack_forward_comm(n, first, buf); }
 #endif
 
 namespace BrittleHost {

@@ -40,8 +40,9 @@ class ComputeBrittlePieces : public BrittleHost::Compute {
   void init() override {}
   double compute_scalar() override;
   void compute_vector() override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) BRITTLE_HOST_OVERRIDE;
+  void unpack_forward_comm(int, int, double *) BRITTLE_HOST_OVERRIDE;
+  BRITTLE_HOST_FORWARD_COMM
 
  private:
   int mode;                      // GROUPS or LINE

@@ -44,8 +44,9 @@ class FixBrittleBreak : public Fix {
   void unpack_restart(int, int) override;
   int size_restart(int) override;
   int maxsize_restart() override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) BRITTLE_HOST_OVERRIDE;
+  void unpack_forward_comm(int, int, double *) BRITTLE_HOST_OVERRIDE;
+  BRITTLE_HOST_FORWARD_COMM
   double memory_usage() override;
 
   // a bond that reached the criterion in this check

@@ -47,8 +47,9 @@ class FixBrittleRotation : public Fix {
   void pre_force(int) override;
   void min_pre_force(int) override;
 
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) BRITTLE_HOST_OVERRIDE;
+  void unpack_forward_comm(int, int, double *) BRITTLE_HOST_OVERRIDE;
+  BRITTLE_HOST_FORWARD_COMM
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
