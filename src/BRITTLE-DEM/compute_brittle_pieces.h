@@ -26,21 +26,23 @@ ComputeStyle(brittle/pieces,ComputeBrittlePieces);
 #ifndef LMP_COMPUTE_BRITTLE_PIECES_H
 #define LMP_COMPUTE_BRITTLE_PIECES_H
 
+#include "brittle_host.h"
 #include "compute.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class ComputeBrittlePieces : public Compute {
+class ComputeBrittlePieces : public BrittleHost::Compute {
  public:
   ComputeBrittlePieces(class LAMMPS *, int, char **);
   ~ComputeBrittlePieces() override;
   void init() override {}
   double compute_scalar() override;
   void compute_vector() override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) BRITTLE_HOST_OVERRIDE;
+  void unpack_forward_comm(int, int, double *) BRITTLE_HOST_OVERRIDE;
+  BRITTLE_HOST_FORWARD_COMM
 
  private:
   int mode;                      // GROUPS or LINE

@@ -68,7 +68,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Illegal fix brittle/break command: expected "
                       "'fix ID group brittle/break N kic K [keyword value ...]'");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nevery < 1) error->all(FLERR, "Fix brittle/break: N = {} must be >= 1", nevery);
+  if (nevery < 1) BrittleHost::all(error, FLERR, "Fix brittle/break: N = {} must be >= 1", nevery);
 
   const int ntypes = atom->nbondtypes;
   if (ntypes < 1) error->all(FLERR, "Fix brittle/break: the system has no bond types");
@@ -81,13 +81,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const std::string key = arg[iarg];
     auto need = [&](int n) {
-      if (iarg + n >= narg) error->all(FLERR, "Fix brittle/break: keyword {} needs {} value(s)", key, n);
+      if (iarg + n >= narg) BrittleHost::all(error, FLERR, "Fix brittle/break: keyword {} needs {} value(s)", key, n);
     };
     if (key == "kic") {
       need(1);
       const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(v > 0.0) || !std::isfinite(v))
-        error->all(FLERR, "Fix brittle/break: kic = {} must be finite and > 0", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: kic = {} must be finite and > 0", arg[iarg + 1]);
       for (int t = 1; t <= ntypes; t++) kic[t] = v;
       iarg += 2;
     } else if (key == "kic/type") {
@@ -96,7 +96,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, lo, hi, error);
       const double v = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (!(v > 0.0) || !std::isfinite(v))
-        error->all(FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: kic/type value {} must be finite and > 0", arg[iarg + 2]);
       for (int t = lo; t <= hi; t++) kic[t] = v;
       iarg += 3;
     } else if (key == "lattice_factor") {
@@ -106,7 +106,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else {
         factor_value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
         if (!(factor_value > 0.0 && factor_value <= 2.0))
-          error->all(FLERR, "Fix brittle/break: lattice_factor {} must be none, auto or a value in "
+          BrittleHost::all(error, FLERR, "Fix brittle/break: lattice_factor {} must be none, auto or a value in "
                             "(0, 2]", arg[iarg + 1]);
       }
       iarg += 2;
@@ -114,13 +114,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       need(1);
       if (strcmp(arg[iarg + 1], "all") == 0) rule = ALL;
       else if (strcmp(arg[iarg + 1], "worst") == 0) rule = WORST;
-      else error->all(FLERR, "Fix brittle/break: rule must be all or worst, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: rule must be all or worst, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "contact") {
       need(1);
       if (strcmp(arg[iarg + 1], "yes") == 0) contact = 1;
       else if (strcmp(arg[iarg + 1], "no") == 0) contact = 0;
-      else error->all(FLERR, "Fix brittle/break: contact must be yes or no, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: contact must be yes or no, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "pairs") {
       need(1);
@@ -129,14 +129,14 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "tip") == 0) pairs = PairSet::TIP;
       else if (strcmp(arg[iarg + 1], "track") == 0) pairs = PairSet::TRACK;
       else
-        error->all(FLERR, "Fix brittle/break: pairs must be intact, any, tip or track, got {}", arg[iarg + 1]);
+        BrittleHost::all(error, FLERR, "Fix brittle/break: pairs must be intact, any, tip or track, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "tip_domain") {
       need(2);
       tip_size.r_in = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       tip_size.r_out = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (tip_size.r_in <= 0.0 || tip_size.r_out <= tip_size.r_in)
-        error->all(FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
+        BrittleHost::all(error, FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
     } else if (key == "timing") {
@@ -144,7 +144,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       if (strcmp(arg[iarg + 1], "check") == 0) timing = AT_CHECK;
       else if (strcmp(arg[iarg + 1], "crossing") == 0) timing = AT_CROSSING;
       else if (strcmp(arg[iarg + 1], "auto") == 0) timing = TIMING_UNSET;
-      else error->all(FLERR, "Fix brittle/break: timing must be auto, crossing or check, got {}", arg[iarg + 1]);
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: timing must be auto, crossing or check, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "file") {
       need(1);
@@ -156,15 +156,15 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "new") == 0) file_mode = FILE_NEW;
       else if (strcmp(arg[iarg + 1], "continue") == 0) file_mode = FILE_CONTINUE;
       else
-        error->all(FLERR, "Fix brittle/break: file/mode must be auto, new or continue, got {}",
+        BrittleHost::all(error, FLERR, "Fix brittle/break: file/mode must be auto, new or continue, got {}",
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR, "Fix brittle/break: unknown keyword {}", key);
+      BrittleHost::all(error, FLERR, "Fix brittle/break: unknown keyword {}", key);
   }
   for (int t = 1; t <= ntypes; t++)
     if (kic[t] <= 0.0)
-      error->all(FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
+      BrittleHost::all(error, FLERR, "Fix brittle/break: no K_IC for bond type {}: use kic or kic/type", t);
   // rule worst breaks one bond per check, whenever the others crossed: it
   // keeps the check's timing
   if (timing == TIMING_UNSET) timing = rule == ALL ? AT_CROSSING : AT_CHECK;
@@ -184,8 +184,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
   if (pairs == PairSet::TRACK) tips.reset(new BrittleTipTrack(lmp, tip_size));
   restart_peratom = (tips || timing == AT_CROSSING) ? 1 : 0;
   grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  if (restart_peratom) atom->add_callback(Atom::RESTART);
+  atom->add_callback(BrittleHost::GROW);
+  if (restart_peratom) atom->add_callback(BrittleHost::RESTART);
   for (int i = 0; i < atom->nmax; i++) {
     peratom[i][0] = peratom[i][1] = 0.0;
     if (last_ratios) std::fill(last_ratios[i], last_ratios[i] + CROSSING_COLUMNS, 0.0);
@@ -195,8 +195,8 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
 
 FixBrittleBreak::~FixBrittleBreak()
 {
-  atom->delete_callback(id, Atom::GROW);
-  if (restart_peratom) atom->delete_callback(id, Atom::RESTART);
+  atom->delete_callback(id, BrittleHost::GROW);
+  if (restart_peratom) atom->delete_callback(id, BrittleHost::RESTART);
   memory->destroy(reference);
   memory->destroy(last_ratios);
   memory->destroy(kic);
@@ -254,7 +254,7 @@ void FixBrittleBreak::open_record()
     if (FILE *old = fopen(name, "r")) {
       const std::string tmp = record_path + ".tmp";
       FILE *out = fopen(tmp.c_str(), "w");
-      if (!out) error->one(FLERR, "Fix brittle/break: cannot write {}", tmp);
+      if (!out) BrittleHost::one(error, FLERR, "Fix brittle/break: cannot write {}", tmp);
       char line[1024];
       while (fgets(line, sizeof(line), old)) {
         const bool comment = line[0] == '#';
@@ -268,7 +268,7 @@ void FixBrittleBreak::open_record()
       fclose(old);
       fclose(out);
       if (std::rename(tmp.c_str(), name) != 0)
-        error->one(FLERR, "Fix brittle/break: cannot replace rupture file {}", name);
+        BrittleHost::one(error, FLERR, "Fix brittle/break: cannot replace rupture file {}", name);
       record = fopen(name, "a");
     }
   }
@@ -279,7 +279,7 @@ void FixBrittleBreak::open_record()
             "# disk: the disk of the pair that reached K_IC; other: the partner of its other bond\n",
             record);
   }
-  if (!record) error->one(FLERR, "Fix brittle/break: cannot open rupture file {}", name);
+  if (!record) BrittleHost::one(error, FLERR, "Fix brittle/break: cannot open rupture file {}", name);
   if (keep)
     utils::logmesg(lmp, "Fix brittle/break: rupture file {} continued at step {}: {} records "
                         "kept, {} later ones dropped\n", name, update->ntimestep, kept, dropped);
@@ -399,19 +399,19 @@ void FixBrittleBreak::warn_about_lattice()
   MPI_Allreduce(ids, top, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   if (comm->me != 0) return;
   if (never)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} bonds (e.g. {}-{}) are in no pair of adjacent bonds (60 "
                    "degrees apart) at either end, so the criterion never breaks them: a disk with "
                    "a single bond, a chain, or a dangling disk",
                    never, example.first, example.second);
   if (sum[0] > 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} disks (e.g. {}) have more than 6 bonds (up to {}): the "
                    "criterion assumes the hexagonal lattice's 6 neighbours; are atoms overlapping "
                    "or duplicated?",
                    (bigint) sum[0], top[0], (int) sum[2]);
   if (sum[1] > 0)
-    error->warning(FLERR,
+    BrittleHost::warning(error, FLERR, 
                    "Fix brittle/break: {} pairs of bonds of a disk (e.g. disk {}) point the same "
                    "way (within {:.0f} degrees): overlapping or duplicate atoms",
                    (bigint) sum[1], top[1], 0.5 * ADJACENT_TOLERANCE * 180.0 / PI);
@@ -606,7 +606,7 @@ void FixBrittleBreak::set_reference()
   double most = 0.0;
   MPI_Allreduce(&strain, &most, 1, MPI_DOUBLE, MPI_MAX, world);
   if (most > LOADED_STRAIN && comm->me == 0)
-    error->warning(FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
+    BrittleHost::warning(error, FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
                           "lattice at rest, but its bonds are strained (largest normal strain {:.3g}), so the "
                           "tips will not see that load. Start from the unloaded lattice, or continue a loaded "
                           "run from a restart file (data files do not keep the reference positions)", most);
