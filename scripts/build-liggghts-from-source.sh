@@ -18,7 +18,8 @@ jobs=$(nproc)
 [ "$jobs" -gt 2 ] && jobs=2 || true
 command -v mpicxx > /dev/null || die "mpicxx is missing; run scripts/setup-debian.sh as root"
 [ -f /usr/include/fmt/format.h ] || die "libfmt-dev is missing; run scripts/setup-debian.sh as root"
-ver=$(apt-cache showsrc liggghts 2>/dev/null | sed -n 's/^Version: //p' | head -1)
+# (awk reads all of apt-cache's output: no SIGPIPE under pipefail)
+ver=$(apt-cache showsrc liggghts 2>/dev/null | awk '/^Version: / && v == "" {v = $2} END {print v}' || true)
 [ -n "$ver" ] || die "apt knows no liggghts source package (no deb-src entry? run scripts/setup-debian.sh)"
 mkdir -p "$cache"
 cache=$(cd "$cache" && pwd)
@@ -33,11 +34,11 @@ if [ "$(cat "$pristine/VERSION.debian" 2>/dev/null)" != "$ver" ]; then
   # the Debian patch tarball may be missing from the mirror while the orig
   # tarball is there: apt-get then fails, having fetched the orig tarball
   (cd "$work" && apt-get source --download-only "liggghts=$ver" > apt-source.log 2>&1) || true
-  orig=$(ls "$work"/liggghts_*.orig.tar.* 2>/dev/null | head -1)
+  orig=$(ls "$work"/liggghts_*.orig.tar.* 2>/dev/null | head -1 || true)
   [ -n "$orig" ] || { cat "$work/apt-source.log" >&2; die "apt-get source liggghts=$ver fetched no orig tarball"; }
   mkdir "$pristine"
   tar xf "$orig" -C "$pristine" --strip-components=1
-  deb=$(ls "$work"/liggghts_*.debian.tar.* 2>/dev/null | head -1)
+  deb=$(ls "$work"/liggghts_*.debian.tar.* 2>/dev/null | head -1 || true)
   if [ -n "$deb" ]; then
     tar xf "$deb" -C "$pristine"
     if [ -f "$pristine/debian/patches/series" ]; then
