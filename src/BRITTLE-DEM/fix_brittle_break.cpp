@@ -518,8 +518,10 @@ void FixBrittleBreak::check(bool allow_break)
         while (b < nb && tag[bonds[b].partner] != partner) b++;
         if (b < nb) mine[q].late = late_fraction(last_ratio(last_ratios[k], (double) partner), now_ratio[b]) * interval;
       }
-      for (int q = 0; q < nb; q++) partners[q] = (double) tag[bonds[q].partner];
-      if (keep) keep_ratios(last_ratios[k], partners, now_ratio, nb);
+      if (keep) {
+        for (int q = 0; q < nb; q++) partners[q] = (double) tag[bonds[q].partner];
+        keep_ratios(last_ratios[k], partners, now_ratio, nb);
+      }
     }
     peratom[k][0] = disk_max;
     counts[2] = std::max(counts[2], disk_max);
@@ -731,19 +733,12 @@ void FixBrittleBreak::apply(const std::vector<Rupture> &breaks)
    first), so the sums are the same on any decomposition.
 ------------------------------------------------------------------------- */
 
-void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
+// the elastic loads each owned end of the bonds to break loses, in the
+// list's order: a broken bond keeps its normal contact in compression
+std::vector<FixBrittleBreak::LostLoads> FixBrittleBreak::lost_loads(const std::vector<Rupture> &breaks)
 {
-  if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
-  double **v = atom->v, **omega = atom->omega;
   const tagint *tag = atom->tag;
-  const double half_dt = 0.5 * update->dt;
-  std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
-  struct Kick {
-    int k, entry;
-    double fx, fy, torque;
-  };
-  std::vector<Kick> kicks;    // per owned disk of the broken bonds, in the list's order
-  std::unordered_map<int, size_t> kick_of;
+  std::vector<LostLoads> ends;
   for (size_t q = 0; q < breaks.size(); q++)
     for (int end = 0; end < 2; end++) {
       const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
@@ -754,19 +749,37 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
       if (!sampled) continue;
       const BondBrittle::DiskBond &d = *sampled;
       const double l0 = state.l0(k, s), l = l0 + d.dn;
-      // the loads the rupture removes: a broken bond keeps its normal contact in compression
       const double N = d.dn > 0.0 ? d.N : 0.0;
-      mine[2 * q + end] = half_dt * end_power(d.ex, d.ey, l, l0, N, d.T, v[k][0], v[k][1], omega[k][2]);
-      const ContactLoads L = contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
-      const auto found = kick_of.emplace(k, kicks.size());
-      if (found.second) kicks.push_back({k, (int) (2 * q + end), L.fx, L.fy, L.torque});
-      else {
-        Kick &c = kicks[found.first->second];
-        c.fx += L.fx;
-        c.fy += L.fy;
-        c.torque += L.torque;
-      }
+      ends.push_back({q, end, k, l, l0, N, &d, contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T)});
     }
+  return ends;
+}
+
+void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
+{
+  if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
+  double **v = atom->v, **omega = atom->omega;
+  const double half_dt = 0.5 * update->dt;
+  std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
+  struct Kick {
+    int k, entry;
+    double fx, fy, torque;
+  };
+  std::vector<Kick> kicks;    // per owned disk of the broken bonds, in the list's order
+  std::unordered_map<int, size_t> kick_of;
+  for (const LostLoads &e : lost_loads(breaks)) {
+    const BondBrittle::DiskBond &d = *e.sample;
+    const int k = e.k, entry = (int) (2 * e.q + e.end);
+    mine[entry] = half_dt * end_power(d.ex, d.ey, e.l, e.l0, e.N, d.T, v[k][0], v[k][1], omega[k][2]);
+    const auto found = kick_of.emplace(k, kicks.size());
+    if (found.second) kicks.push_back({k, entry, e.loads.fx, e.loads.fy, e.loads.torque});
+    else {
+      Kick &c = kicks[found.first->second];
+      c.fx += e.loads.fx;
+      c.fy += e.loads.fy;
+      c.torque += e.loads.torque;
+    }
+  }
   double **f = atom->f, **torque = atom->torque;
   for (const Kick &c : kicks) {
     const double m = atom->rmass[c.k], inertia = disc_inertia(m, atom->radius[c.k]);
@@ -797,34 +810,20 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
 void FixBrittleBreak::take_back_late_impulse(std::vector<Rupture> &breaks)
 {
   if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
-  const tagint *tag = atom->tag;
   struct Impulse {
     int k, entry;
     double px, py, L;
   };
   std::vector<Impulse> impulses;    // per owned disk of the late bonds, in the list's order
   std::unordered_map<int, size_t> impulse_of;
-  for (size_t q = 0; q < breaks.size(); q++) {
-    for (int end = 0; end < 2; end++) {
-      const tagint me = end ? breaks[q].b : breaks[q].a, other = end ? breaks[q].a : breaks[q].b;
-      const int k = atom->map(me);
-      if (k < 0 || k >= atom->nlocal) continue;
-      const int s = state.find(k, other);
-      const BondBrittle::DiskBond *sampled = s >= 0 ? intact_sample(bond, tag, k, other) : nullptr;
-      if (!sampled) continue;
-      const BondBrittle::DiskBond &d = *sampled;
-      const double l0 = state.l0(k, s);
-      // the loads the rupture removes (as book_half_step): a compressed bond keeps its normal contact
-      const double N = d.dn > 0.0 ? d.N : 0.0;
-      const ContactLoads L = contact_loads({l0 + d.dn, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T);
-      const double late = breaks[q].late + 0.5 * update->dt;
-      const auto found = impulse_of.emplace(k, impulses.size());
-      if (found.second) impulses.push_back({k, (int) q, 0.0, 0.0, 0.0});
-      Impulse &p = impulses[found.first->second];
-      p.px -= late * L.fx;
-      p.py -= late * L.fy;
-      p.L -= late * L.torque;
-    }
+  for (const LostLoads &e : lost_loads(breaks)) {
+    const double late = breaks[e.q].late + 0.5 * update->dt;
+    const auto found = impulse_of.emplace(e.k, impulses.size());
+    if (found.second) impulses.push_back({e.k, (int) e.q, 0.0, 0.0, 0.0});
+    Impulse &p = impulses[found.first->second];
+    p.px -= late * e.loads.fx;
+    p.py -= late * e.loads.fy;
+    p.L -= late * e.loads.torque;
   }
   std::vector<double> mine(breaks.size(), 0.0), all(breaks.size());
   double **v = atom->v, **omega = atom->omega;

@@ -139,6 +139,15 @@ class FixBrittleBreak : public Fix {
   void apply(const std::vector<Rupture> &breaks);
   void book_half_step(std::vector<Rupture> &breaks);
   void take_back_late_impulse(std::vector<Rupture> &breaks);
+  // an owned end of a bond to break: the elastic loads it loses
+  struct LostLoads {
+    size_t q;    // the bond's index in the list
+    int end, k;  // 0: atom a, 1: atom b; its local index
+    double l, l0, N;    // length, reference length, the normal force that goes
+    const BondBrittle::DiskBond *sample;
+    BrittleDEM::ContactLoads loads;
+  };
+  std::vector<LostLoads> lost_loads(const std::vector<Rupture> &breaks);
   int peratom_restart_size() const;
   void open_record();
   void count_slots(int k, double *counts);
