@@ -1,6 +1,8 @@
 """Reference values of the benchmarks (MODEL.md sections 5 and 6), shared by
 the drivers and the report."""
+import json
 import math
+import os
 
 AL = ["3/22", "4/22", "5/22", "6/22"]
 
@@ -75,3 +77,41 @@ def max_principal(kI, kII, n=7200):
     plane = math.degrees(axis) + 90.0
     plane = plane - 180.0 if plane > 90.0 else plane
     return math.degrees(th), s1, plane
+
+
+# Continuum finite-element answers of the benchmark geometries, from the
+# scripts that compute them (read from their result files, never typed in).
+_FE = {}
+
+
+def _fe_results(study):
+    if study not in _FE:
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", study, "results.json")
+        _FE[study] = json.load(open(path)) if os.path.exists(path) else None
+    return _FE[study]
+
+
+def lefm_panel_fe(scene, x):
+    """Sigma_max sqrt(L)/K_IC of a panel with a/L = x = n/22 by FE (benchmarks/panel_fe.py):
+    MODEL.md 5.1's geometry, height 3L, ends displaced uniformly; None if not computed."""
+    res = _fe_results("panel_fe")
+    if res is None:
+        return None
+    for name, entry in zip(res["a_over_L"], res["lefm_fe"][scene]):
+        n, m = name.split("/")
+        if abs(int(n) / int(m) - x) < 1e-9:
+            return entry["strength"]
+    return None
+
+
+def beam_pref_fe(Ld):
+    """P_ref / (K_IC sqrt(L)) of the beam deck as built at L/d (phi = 0), by FE
+    (benchmarks/beam_fe.py: the built geometry with 2d support and load patches):
+    1 / K_tt at the MTS angle; None if not computed."""
+    res = _fe_results("beam_fe")
+    if res is None:
+        return None
+    for r in res["bc_sensitivity"]:
+        if r["case"].startswith(f"built geometry L/d {Ld} (") and r["case"].endswith("2d patches"):
+            return 1.0 / mts(r["KI"], r["KII"])[1]
+    return None
