@@ -237,6 +237,10 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
   set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # pairs track split by a data file: its section carries them as well
+  add_test(NAME data_file_continues_the_run_track
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_track)
+  set_tests_properties(data_file_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
   add_test(NAME restart_continues_the_run_crossing
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} crossing)
   set_tests_properties(restart_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
@@ -457,6 +461,13 @@ data_bad(header "s/^113 BRITTLE_BONDS lines, 6/113 BRITTLE_BONDS lines, six/"
   "ERROR: Bond brittle: cannot read the data file's header line '113 BRITTLE_BONDS lines, six slots per atom")
 data_bad(no_header "/BRITTLE_BONDS lines/d"
   "ERROR: Bond brittle: the data file has a BRITTLE_BONDS section, but read_data did not pass its header line to fix BRITTLE_STATE: use 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+# pairs track's lines (written only under track) out of place or malformed
+data_bad(tipline_without_track "s/^forces \\(.*\\)/forces \\1\\ntipline 1 2 0 0 0 0/"
+  "ERROR: Bond brittle: line 'tipline 1 2 0 0 0 0' of the data file's BRITTLE_BONDS section is not 'tipline A B l0 l1 l2 l3' after a 'track N' line")
+data_bad(track_line "s/^forces \\(.*\\)/forces \\1\\ntrack many/"
+  "ERROR: Bond brittle: line 'track many' of the data file's BRITTLE_BONDS section is not 'track N'")
+data_bad(reference_without_track "s/^5 0 /5 -1 0.5 0.5\\n5 0 /"
+  "ERROR: Bond brittle: line '5 -1 0.5 0.5' of the data file's BRITTLE_BONDS section is none of")
 # a data file read and written again at once: the same section, forces and digest included
 add_test(NAME data_file_to_data_file
   COMMAND bash -c "'${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var data '${CMAKE_CURRENT_SOURCE_DIR}/data' -var out again && '${LMP}' -log none -screen none -in '${DECKS}/in.data_bad' -var phase read -var out again -var again 1 && grep -q '^forces yes' again.data && diff <(sed -n '/^BRITTLE_BONDS #/,$p' again.data) <(sed -n '/^BRITTLE_BONDS #/,$p' again.again.data) && echo same-section")

@@ -16,6 +16,9 @@ With "track" the deck's fix brittle/break uses pairs track (crack tips by
 the interaction integral, brittle_tip_track.h): its reference positions
 and tip lines must come back from the restart file, damped only.
 
+With "data_track" both: pairs track split by a data file, which must
+carry the reference positions and tip lines as restart files do.
+
 With "crossing" it uses timing crossing: each disk's bond ratios at the
 last check and that check's step must come back from the restart file.
 
@@ -36,8 +39,9 @@ import tempfile
 import numpy as np
 
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
-via_data = len(sys.argv) > 4 and sys.argv[4] == "data"
-track = len(sys.argv) > 4 and sys.argv[4] == "track"
+mode = sys.argv[4] if len(sys.argv) > 4 else ""
+via_data = mode in ("data", "data_track")
+track = mode in ("track", "data_track")
 crossing = len(sys.argv) > 4 and sys.argv[4] == "crossing"
 deck = os.path.join(src, "tests", "decks", "in.checkpoint")
 failures = []
@@ -108,7 +112,11 @@ with tempfile.TemporaryDirectory() as d:
                     got_records = records(os.path.join(d, f"{out}.ruptures"))
                     want_records = records(os.path.join(d, f"u{tag}.ruptures"), split)
                     same = got_records == want_records
-                    if track and (ranks, readers) != (1, 1) and not same:
+                    if via_data and (ranks, readers) != (1, 1):
+                        print(f"         (rupture records digit for digit: {same})")
+                        check(sequence(got_records) == sequence(want_records) and len(want_records) > 0,
+                              f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's (steps, atoms)")
+                    elif track and (ranks, readers) != (1, 1) and not same:
                         # a tip's K reads u = x - X (x about 10 d, u about 1e-3 d), so the
                         # continued run's 1e-14 d in positions (forces summed in another
                         # order) are 1e-11 of K: the 10 printed digits may round apart
@@ -121,10 +129,6 @@ with tempfile.TemporaryDirectory() as d:
                               and worst < 1.01,
                               f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's "
                               f"(steps, atoms), K apart by at most {worst:.2f} of its last printed digit")
-                    elif via_data and (ranks, readers) != (1, 1):
-                        print(f"         (rupture records digit for digit: {same})")
-                        check(sequence(got_records) == sequence(want_records) and len(want_records) > 0,
-                              f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's (steps, atoms)")
                     else:
                         check(same, f"   ... the rupture records after step {split} are the unsplit run's")
 print(f"{'FAILED: ' + str(len(failures)) if failures else 'all passed'}")

@@ -17,8 +17,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_brittle_state.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
@@ -288,6 +290,12 @@ void FixBrittleBreak::open_record()
 // outputs at the start of a run, without breaking
 void FixBrittleBreak::setup(int)
 {
+  // pairs track: a data file's reference positions and tip lines, if it had them
+  if (tips && !reference_set && !restarted) {
+    const int ifix = modify->find_fix(BrittleState::FIX_ID);
+    auto *store = ifix >= 0 ? dynamic_cast<FixBrittleState *>(modify->fix[ifix]) : nullptr;
+    if (store) store->hand_over_track(this);
+  }
   if (tips && !reference_set) set_reference();
   check(false);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
@@ -588,6 +596,23 @@ void FixBrittleBreak::book_tip_advances(std::vector<Rupture> &breaks)
   }
 }
 
+std::vector<double> FixBrittleBreak::track_lines() const
+{
+  return tips ? tips->kept_lines() : std::vector<double>();
+}
+
+void FixBrittleBreak::set_reference_position(int i, double x, double y)
+{
+  reference[i][0] = x;
+  reference[i][1] = y;
+}
+
+void FixBrittleBreak::restore_track_lines(const std::vector<double> &lines)
+{
+  tips->restore_lines(lines.data(), (int) (lines.size() / 6));
+  reference_set = true;
+}
+
 // pairs track: the disks' unwrapped positions now are the lattice at rest.
 // Told if its bonds are strained: a loaded lattice (e.g. read from a data
 // file, which does not keep the reference) would hide its load from the tips.
@@ -611,7 +636,7 @@ void FixBrittleBreak::set_reference()
     BrittleHost::warning(error, FLERR, "Fix brittle/break: pairs track takes the positions at this first setup as the "
                           "lattice at rest, but its bonds are strained (largest normal strain {:.3g}), so the "
                           "tips will not see that load. Start from the unloaded lattice, or continue a loaded "
-                          "run from a restart file (data files do not keep the reference positions)", most);
+                          "run from a restart or data file written under pairs track", most);
 }
 
 void FixBrittleBreak::break_bonds(const std::vector<Rupture> &breaks)

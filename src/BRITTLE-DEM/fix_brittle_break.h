@@ -80,6 +80,14 @@ class FixBrittleBreak : public Fix {
   // pairs track: the annulus of the tips' interaction integral, in d
   const BrittleDEM::TipDomainSize &tip_domain() const { return tip_size; }
   bool breaks_worst_only() const { return rule == WORST; }
+  // pairs track's state in data files (FixBrittleState's section): whether
+  // there is one, the tips' lines (6 doubles each), the reference positions
+  bool keeps_track_state() const { return tips && reference_set; }
+  std::vector<double> track_lines() const;
+  const double *reference_position(int i) const { return reference[i]; }
+  // from a data file, before the first setup sets the reference
+  void set_reference_position(int i, double x, double y);
+  void restore_track_lines(const std::vector<double> &lines);
   BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
   // break these bonds now (the same list on every rank): flags, records,

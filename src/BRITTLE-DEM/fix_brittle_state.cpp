@@ -9,6 +9,7 @@
 #include "brittle_state.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_brittle_break.h"
 #include "fix_brittle_continue.h"
 #include "fmt/format.h"
 #include "modify.h"
@@ -92,7 +93,8 @@ std::string FixBrittleState::read_command()
 
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
     FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0), writes_forces(false),
-    written_digest(0), file_has_forces(false), file_digest(0), lines_read(0)
+    written_digest(0), file_has_forces(false), file_digest(0), writes_track(false), file_has_track(false),
+    file_track_lines(0), lines_read(0)
 {
   wd_header = 1;
 }
@@ -113,10 +115,23 @@ bool FixBrittleState::ours(const char *keyword) const
    words, so a read_data that does not pass it here stops at it, showing it
 ------------------------------------------------------------------------- */
 
+// the fix brittle/break whose pairs track state goes to data files: one
+// with tips and reference positions; nullptr if none
+FixBrittleBreak *FixBrittleState::track_source() const
+{
+  for (int f = 0; f < modify->nfix; f++) {
+    auto *b = dynamic_cast<FixBrittleBreak *>(modify->fix[f]);
+    if (b && b->keeps_track_state()) return b;
+  }
+  return nullptr;
+}
+
 void FixBrittleState::write_data_header(FILE *fp, int)
 {
+  const FixBrittleBreak *track = track_source();
+  const bigint extra = track ? 1 + (bigint) track->track_lines().size() / 6 + atom->natoms : 0;
   fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
-             1 + atom->natoms * (1 + slots()), SECTION, slots(), read_command());
+             1 + atom->natoms * (1 + slots()) + extra, SECTION, slots(), read_command());
 }
 
 void FixBrittleState::read_data_header(char *line)
@@ -166,6 +181,8 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     char *next = std::strchr(buf, '\n');
     if (next) *next = '\0';
     if (std::strncmp(buf, "forces", 6) == 0) read_forces_line(buf);
+    else if (std::strncmp(buf, "track", 5) == 0) read_track_line(buf);
+    else if (std::strncmp(buf, "tipline", 7) == 0) read_tip_line(buf);
     else read_line(buf, id_offset, state);
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
@@ -185,8 +202,11 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   long long id = 0, s = -1, partner = 0, flags = 0;
   double theta = 0.0, l0 = 0.0, a0 = 0.0;
   std::array<double, 6> f = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  bool ok = in.next(id) && in.next(s) && s >= 0;
-  if (ok && s == 0) {
+  bool ok = in.next(id) && in.next(s) && (s >= 0 || (s == -1 && file_has_track));
+  double ref[2] = {0.0, 0.0};
+  if (ok && s == -1) {
+    ok = in.next(ref[0]) && in.next(ref[1]);
+  } else if (ok && s == 0) {
     ok = in.next(theta);
     for (int c = 0; c < 6 && ok && file_has_forces; c++) ok = in.next(f[c]);
   } else if (ok) {
@@ -198,8 +218,9 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   if (!ok || !in.at_end() || flags < INT32_MIN || flags > INT32_MAX || partner > INT32_MAX ||
       partner < BrittleState::GONE_PARTNER)
     error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
-                      "'atom-ID 0 theta{}', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'",
-               utils::trim(line), SECTION, file_has_forces ? " fx fy fz tx ty tz" : "");
+                      "'atom-ID 0 theta{}', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'{}",
+               utils::trim(line), SECTION, file_has_forces ? " fx fy fz tx ty tz" : "",
+               file_has_track ? ", 'atom-ID -1 X Y'" : "");
   const long long tag = id + id_offset;
   if (tag <= 0 || tag > atom->map_tag_max)
     error->all(FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
@@ -211,6 +232,10 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   const int i = atom->map((tagint) tag);
   if (i < 0 || i >= atom->nlocal) return;
   lines_of_atom[(tagint) tag]++;
+  if (s == -1) {
+    read_reference[(tagint) tag] = {ref[0], ref[1]};
+    return;
+  }
   if (s == 0) {
     state.set_theta(i, theta);
     if (file_has_forces) read_forces[(tagint) tag] = f;
@@ -226,7 +251,7 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
 // file drops it)
 void FixBrittleState::check_complete()
 {
-  const int want = 1 + announced_slots;
+  const int want = 1 + announced_slots + (file_has_track ? 1 : 0);
   tagint bad[2] = {0, 0};
   for (const auto &a : lines_of_atom)
     if (a.second != want && a.first > bad[0]) {
@@ -238,8 +263,9 @@ void FixBrittleState::check_complete()
   MPI_Allreduce(&mine, &atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   tagint any[2];
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
-  const bigint expected = (announced_lines - 1) / want;
-  if (any[0] || atoms != expected || (announced_lines - 1) % want)
+  const bigint global = 1 + (file_has_track ? 1 + file_track_lines : 0);    // forces, track, tip lines
+  const bigint expected = (announced_lines - global) / want;
+  if (any[0] || atoms != expected || (announced_lines - global) % want)
     error->all(FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
                       "line wrong: {} lines for {} slots per atom should describe {} atoms with "
                       "{} lines each, but {} atoms have lines{}",
@@ -265,6 +291,63 @@ void FixBrittleState::read_forces_line(char *line)
                utils::trim(line), SECTION);
   }
   read_forces.clear();
+  // the section's first line: no track state unless a "track" line follows
+  // (read_data reads the header twice, the sections once, so not reset there)
+  file_has_track = false;
+  file_track_lines = 0;
+  read_lines.clear();
+  read_reference.clear();
+}
+
+// "track N": pairs track's state follows, N tip lines and a reference row per atom
+void FixBrittleState::read_track_line(char *line)
+{
+  long long n = -1;
+  if (std::sscanf(line, "track %lld", &n) != 1 || n < 0)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'track N'",
+               utils::trim(line), SECTION);
+  file_has_track = true;
+  file_track_lines = n;
+  read_lines.clear();
+  read_reference.clear();
+}
+
+// "tipline A B l0 l1 l2 l3": a broken bond's tip line (brittle_tip_track.h)
+void FixBrittleState::read_tip_line(char *line)
+{
+  Numbers in(line + 7);
+  long long a = 0, b = 0;
+  double v[4];
+  bool ok = file_has_track && in.next(a) && in.next(b) && a > 0 && b > 0;
+  for (int c = 0; c < 4 && ok; c++) ok = in.next(v[c]);
+  if (!ok || !in.at_end() || (bigint) read_lines.size() / 6 >= file_track_lines)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'tipline A B l0 "
+                      "l1 l2 l3' after a 'track N' line (N of them)",
+               utils::trim(line), SECTION);
+  read_lines.insert(read_lines.end(), {(double) a, (double) b, v[0], v[1], v[2], v[3]});
+}
+
+void FixBrittleState::hand_over_track(FixBrittleBreak *to)
+{
+  if (!file_has_track) return;    // alike on every rank
+  file_has_track = false;
+  bigint missing = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!read_reference.count(atom->tag[i])) missing++;
+  MPI_Allreduce(&missing, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all == 0) {
+    for (int i = 0; i < atom->nlocal; i++) {
+      const auto &r = read_reference[atom->tag[i]];
+      to->set_reference_position(i, r[0], r[1]);
+    }
+    to->restore_track_lines(read_lines);
+  } else if (comm->me == 0) {
+    utils::logmesg(lmp, "Bond brittle: the data file's pairs track reference positions are not "
+                        "put back: {} atoms moved to other ranks since read_data (the positions "
+                        "at this setup are taken as the lattice at rest)\n", all);
+  }
+  read_reference.clear();
+  read_lines.clear();
 }
 
 void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
@@ -290,7 +373,10 @@ void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
 
 void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
 {
-  nx = atom->nlocal * (1 + slots());
+  const FixBrittleBreak *track = track_source();
+  writes_track = track != nullptr;
+  written_lines = track ? track->track_lines() : std::vector<double>();
+  nx = atom->nlocal * (1 + slots() + (writes_track ? 1 : 0));
   ny = COLUMNS;
   // (every rank calls this) the forces of the last step, if they are the state's
   const int ifix = modify->find_fix(FixBrittleContinue::FIX_ID);
@@ -303,6 +389,7 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 {
   BrittleState state;
   state.bind(lmp);
+  const FixBrittleBreak *track = writes_track ? track_source() : nullptr;
   FixBrittleContinue *forces = nullptr;
   if (writes_forces)
     forces = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
@@ -314,6 +401,15 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
     row[1] = ubuf(0).d;
     row[2] = state.theta(i);
     for (int c = 0; c < 6; c++) row[3 + c] = writes_forces ? forces->forces_of(i)[c] : 0.0;
+    if (writes_track) {
+      const double *ref = track->reference_position(i);
+      row = buf[r++];
+      row[0] = id;
+      row[1] = ubuf(-1).d;
+      row[2] = ref[0];
+      row[3] = ref[1];
+      for (int c = 4; c < COLUMNS; c++) row[c] = 0.0;
+    }
     for (int s = 0; s < state.nslots; s++) {
       row = buf[r++];
       row[0] = id;
@@ -330,8 +426,8 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
   fmt::print(fp,
-             "\n{} # forces yes|no [digest] | atom-ID 0 theta [fx fy fz tx ty tz] | atom-ID slot "
-             "partner-ID flags l0 a0 (slot 1-{})\n\n",
+             "\n{} # forces yes|no [digest] | [track N | tipline A B l0 l1 l2 l3] | atom-ID 0 theta "
+             "[fx fy fz tx ty tz] | [atom-ID -1 X Y] | atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());
 }
 
@@ -340,11 +436,22 @@ void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int
   if (index == 1) {    // rank 0's rows come first
     if (writes_forces) fmt::print(fp, "forces yes {}\n", written_digest);
     else fmt::print(fp, "forces no\n");
+    if (writes_track) {
+      fmt::print(fp, "track {}\n", written_lines.size() / 6);
+      for (size_t q = 0; q < written_lines.size(); q += 6)
+        fmt::print(fp, "tipline {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", (tagint) written_lines[q],
+                   (tagint) written_lines[q + 1], written_lines[q + 2], written_lines[q + 3],
+                   written_lines[q + 4], written_lines[q + 5]);
+    }
   }
   for (int k = 0; k < n; k++) {
     const double *row = buf[k];
     const tagint id = (tagint) ubuf(row[0]).i;
     const int s = (int) ubuf(row[1]).i;
+    if (s == -1) {
+      fmt::print(fp, "{} -1 {:.17g} {:.17g}\n", id, row[2], row[3]);
+      continue;
+    }
     if (s == 0 && writes_forces) {
       fmt::print(fp, "{} 0 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id, row[2],
                  row[3], row[4], row[5], row[6], row[7], row[8]);

@@ -18,7 +18,10 @@
    The section also carries the forces and torques of the last step, as
    restart files do (fix brittle/continue), with the digest of the state
    they belong to, so that a run continued from a data file starts from
-   the same half kick as the unsplit run.
+   the same half kick as the unsplit run. Under fix brittle/break's pairs
+   track it carries the tips' reference positions and lines too, as restart
+   files do: a line "track N", N lines "tipline A B ...", and per atom
+   "atom-ID -1 X Y".
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_BRITTLE_STATE_H
@@ -30,6 +33,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -51,6 +55,9 @@ class FixBrittleState : public FixPropertyAtom {
   // (on every rank) give the forces read from a data file to fix
   // brittle/continue, once, if every owned atom has them
   void hand_over_forces(class FixBrittleContinue *);
+  // (on every rank) give fix brittle/break the pairs track state read from
+  // a data file (reference positions, tip lines), once, if every owned atom has it
+  void hand_over_track(class FixBrittleBreak *);
 
   void read_data_header(char *) override;
   bigint read_data_skip_lines(char *) override;
@@ -71,6 +78,15 @@ class FixBrittleState : public FixPropertyAtom {
   bool file_has_forces;
   uint64_t file_digest;
   std::unordered_map<tagint, std::array<double, 6>> read_forces;
+  // pairs track: written, the fix's tip lines (6 doubles each) if it writes
+  // reference rows; read, whether the file has them, its lines and the owned
+  // atoms' reference positions
+  bool writes_track;
+  std::vector<double> written_lines;
+  bool file_has_track;
+  bigint file_track_lines;
+  std::vector<double> read_lines;
+  std::unordered_map<tagint, std::array<double, 2>> read_reference;
   // lines read of the announced ones, and per owned atom (each needs 1 + slots)
   bigint lines_read;
   std::unordered_map<tagint, int> lines_of_atom;
@@ -79,6 +95,9 @@ class FixBrittleState : public FixPropertyAtom {
   bool ours(const char *keyword) const;
   void read_line(char *line, tagint id_offset, class BrittleState &state);
   void read_forces_line(char *line);
+  void read_track_line(char *line);
+  void read_tip_line(char *line);
+  class FixBrittleBreak *track_source() const;
 };
 
 }    // namespace LAMMPS_NS
