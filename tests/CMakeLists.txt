@@ -237,10 +237,13 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
   set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
-  # pairs track split by a data file: its section carries them as well
+  # pairs track, timing crossing split by a data file: its section carries their state as well
   add_test(NAME data_file_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_track)
   set_tests_properties(data_file_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME data_file_continues_the_run_crossing
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_crossing)
+  set_tests_properties(data_file_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
   add_test(NAME restart_continues_the_run_crossing
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} crossing)
   set_tests_properties(restart_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")

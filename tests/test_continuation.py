@@ -16,10 +16,13 @@ With "track" the deck's fix brittle/break uses pairs track (crack tips by
 the interaction integral, brittle_tip_track.h): its reference positions
 and tip lines must come back from the restart file, damped only.
 
-With "data_track" both: pairs track split by a data file, which must
-carry the reference positions and tip lines as restart files do.
+With "data_track" (or "data_crossing") pairs track (timing crossing) is
+split by a data file, which must carry the reference positions and tip
+lines (the last check's step and ratios) as restart files do.
 
-With "crossing" it uses timing crossing: each disk's bond ratios at the
+With "crossing" it uses timing crossing, checked every 4 steps (and
+splits at the step before a rupture too, between two checks): each disk's
+bond ratios at the
 last check and that check's step must come back from the restart file.
 
 With "data" the run is split by write_data / read_data instead (the data
@@ -28,7 +31,10 @@ forces; the deck sets the step again with reset_timestep). read_data
 holds the atoms and their bond lists in the file's order, so the bond
 forces are summed in yet another order: the rupture sequence (step, atoms)
 must be the unsplit run's, and its values are compared digit for digit
-only for a file written and read on 1 rank.
+only for a file written and read on 1 rank. For a file written on 2 ranks
+the positions must agree to 1e-12 d or to twice what the change from 1 to
+2 ranks does to the unsplit run, whichever is larger (timing crossing's
+interpolation magnifies round-off: 2.7e-12 d between the unsplit runs).
 """
 import math
 import os
@@ -40,9 +46,9 @@ import numpy as np
 
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
 mode = sys.argv[4] if len(sys.argv) > 4 else ""
-via_data = mode in ("data", "data_track")
+via_data = mode in ("data", "data_track", "data_crossing")
 track = mode in ("track", "data_track")
-crossing = len(sys.argv) > 4 and sys.argv[4] == "crossing"
+crossing = mode in ("crossing", "data_crossing")
 deck = os.path.join(src, "tests", "decks", "in.checkpoint")
 failures = []
 
@@ -57,7 +63,8 @@ def run(d, ranks, *pairs):
     cmd = [lmp, "-in", deck, "-log", "none", "-screen", "none"]
     if ranks > 1:
         cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
-    for k, v in pairs + ((("pairs", "track"),) if track else ()) + ((("timing", "crossing"),) if crossing else ()):
+    # timing crossing checks every 4 steps, so that a split between checks needs the last check's ratios
+    for k, v in pairs + ((("pairs", "track"),) if track else ()) + ((("timing", "crossing"), ("check", 4)) if crossing else ()):
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
     if p.returncode != 0:
@@ -80,6 +87,7 @@ def state(path):
 
 with tempfile.TemporaryDirectory() as d:
     for damp in ((0.05,) if track else (0.05, 0.0)):
+        unsplit = {}
         for ranks in (1, 2):
             tag = f"d{round(damp * 100)}n{ranks}"    # no dots: the deck tests the name in an if
             # where bonds break: the unsplit run's records
@@ -91,7 +99,14 @@ with tempfile.TemporaryDirectory() as d:
             with_rupture = steps[len(steps) // 2]
             without = next(s for s in range(with_rupture + 1, 1000) if s not in steps)
             ref = state(os.path.join(d, f"u{tag}_final"))
-            for split in (with_rupture, without):
+            unsplit[ranks] = ref
+            # what a change of decomposition alone does to this run (forces summed in
+            # another order): a data file written on 2 ranks reorders the atoms as much
+            control = np.abs(unsplit[2][:, 1:3] - unsplit[1][:, 1:3]).max() if ranks == 2 else 0.0
+            splits = [with_rupture, without]
+            if crossing:    # the first check after the split breaks a bond: its crossing needs the last ratios
+                splits.append(with_rupture - 1)
+            for split in splits:
                 # written on `ranks`, read on the same and (from 2) on 1
                 if via_data:
                     run(d, ranks, ("damp", damp), ("out", f"w{tag}s{split}"), ("data", split))
@@ -105,10 +120,14 @@ with tempfile.TemporaryDirectory() as d:
                     got = state(os.path.join(d, f"{out}_final"))
                     dx = np.abs(got[:, 1:3] - ref[:, 1:3]).max()
                     dv = np.abs(got[:, 3:] - ref[:, 3:]).max()
-                    kind = "a step with a rupture" if split == with_rupture else "a step without"
-                    check(dx < 1e-12,
+                    kind = ("a step with a rupture" if split == with_rupture else
+                            "the step before a rupture" if split == with_rupture - 1 else "a step without")
+                    bar = max(1e-12, 2.0 * control) if via_data and (ranks, readers) != (1, 1) else 1e-12
+                    check(dx < bar,
                           f"damp {damp}, written on {ranks} read on {readers}, split at {split} ({kind}): "
-                          f"final positions off by {dx:.1e}, velocities by {dv:.1e}")
+                          f"final positions off by {dx:.1e} (bar {bar:.1e}"
+                          + (f": twice the unsplit runs' 1 against 2 ranks, {control:.1e}" if bar > 1e-12 else "")
+                          + f"), velocities by {dv:.1e}")
                     got_records = records(os.path.join(d, f"{out}.ruptures"))
                     want_records = records(os.path.join(d, f"u{tag}.ruptures"), split)
                     same = got_records == want_records

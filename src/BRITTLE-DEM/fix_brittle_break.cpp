@@ -290,11 +290,11 @@ void FixBrittleBreak::open_record()
 // outputs at the start of a run, without breaking
 void FixBrittleBreak::setup(int)
 {
-  // pairs track: a data file's reference positions and tip lines, if it had them
-  if (tips && !reference_set && !restarted) {
+  // a data file's pairs track and timing crossing state, if it had them
+  if (!restarted && !(tips && reference_set)) {
     const int ifix = modify->find_fix(BrittleState::FIX_ID);
     auto *store = ifix >= 0 ? dynamic_cast<FixBrittleState *>(modify->fix[ifix]) : nullptr;
-    if (store) store->hand_over_track(this);
+    if (store) store->hand_over_break(this);
   }
   if (tips && !reference_set) set_reference();
   check(false);
@@ -497,11 +497,13 @@ void FixBrittleBreak::check(bool allow_break)
   // triangle a crack has entered, are theirs (as in brittle/quasistatic)
   if (tips) tips->prepare(this, state, reference);
   // timing crossing: each bond's ratio now (the largest of the pairs it is in
-  // at the disk) against the last check's gives its crossing time; this
-  // check's are kept unless this step was checked before (a setup after a
-  // restart or a run 0)
+  // at the disk) against the last check's gives its crossing time. A check
+  // keeps its ratios unless this step was checked before; a setup's check
+  // only when none are known, so that a setup between checks (after a
+  // restart or a data file, or a second run) leaves the last check's and the
+  // run continues as if unsplit
   const bool at_crossing = timing == AT_CROSSING;
-  const bool keep = at_crossing && last_check != update->ntimestep;
+  const bool keep = at_crossing && (allow_break ? last_check != update->ntimestep : last_check < 0);
   const bigint since = last_check >= 0 && update->ntimestep > last_check ? update->ntimestep - last_check : 0;
   const double interval = (double) std::min<bigint>(since, nevery) * update->dt;
   double now_ratio[MAX_DISK_BONDS], partners[MAX_DISK_BONDS];
@@ -605,6 +607,11 @@ void FixBrittleBreak::set_reference_position(int i, double x, double y)
 {
   reference[i][0] = x;
   reference[i][1] = y;
+}
+
+void FixBrittleBreak::set_last_ratio_row(int i, const double *row)
+{
+  std::copy(row, row + CROSSING_COLUMNS, last_ratios[i]);
 }
 
 void FixBrittleBreak::restore_track_lines(const std::vector<double> &lines)

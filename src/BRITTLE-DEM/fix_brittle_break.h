@@ -83,11 +83,18 @@ class FixBrittleBreak : public Fix {
   // pairs track's state in data files (FixBrittleState's section): whether
   // there is one, the tips' lines (6 doubles each), the reference positions
   bool keeps_track_state() const { return tips && reference_set; }
+  bool tracks_tips() const { return tips != nullptr; }
   std::vector<double> track_lines() const;
   const double *reference_position(int i) const { return reference[i]; }
   // from a data file, before the first setup sets the reference
   void set_reference_position(int i, double x, double y);
   void restore_track_lines(const std::vector<double> &lines);
+  // timing crossing's state in data files: the last check's step, each disk's ratios there
+  bool keeps_crossing_state() const { return last_ratios != nullptr; }
+  bigint last_check_step() const { return last_check; }
+  const double *last_ratio_row(int i) const { return last_ratios[i]; }
+  void set_last_ratio_row(int i, const double *row);
+  void set_last_check(bigint step) { last_check = step; }
   BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
   // break these bonds now (the same list on every rank): flags, records,

@@ -9,7 +9,6 @@
 #include "brittle_state.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_brittle_break.h"
 #include "fix_brittle_continue.h"
 #include "fmt/format.h"
 #include "modify.h"
@@ -93,8 +92,7 @@ std::string FixBrittleState::read_command()
 
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
     FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0), writes_forces(false),
-    written_digest(0), file_has_forces(false), file_digest(0), writes_track(false), file_has_track(false),
-    file_track_lines(0), lines_read(0)
+    written_digest(0), file_has_forces(false), file_digest(0), lines_read(0)
 {
   wd_header = 1;
 }
@@ -115,21 +113,10 @@ bool FixBrittleState::ours(const char *keyword) const
    words, so a read_data that does not pass it here stops at it, showing it
 ------------------------------------------------------------------------- */
 
-// the fix brittle/break whose pairs track state goes to data files: one
-// with tips and reference positions; nullptr if none
-FixBrittleBreak *FixBrittleState::track_source() const
-{
-  for (int f = 0; f < modify->nfix; f++) {
-    auto *b = dynamic_cast<FixBrittleBreak *>(modify->fix[f]);
-    if (b && b->keeps_track_state()) return b;
-  }
-  return nullptr;
-}
-
 void FixBrittleState::write_data_header(FILE *fp, int)
 {
-  const FixBrittleBreak *track = track_source();
-  const bigint extra = track ? 1 + (bigint) track->track_lines().size() / 6 + atom->natoms : 0;
+  break_data.capture(modify);
+  const bigint extra = break_data.extra_lines(atom->natoms);
   fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
              1 + atom->natoms * (1 + slots()) + extra, SECTION, slots(), read_command());
 }
@@ -181,9 +168,7 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     char *next = std::strchr(buf, '\n');
     if (next) *next = '\0';
     if (std::strncmp(buf, "forces", 6) == 0) read_forces_line(buf);
-    else if (std::strncmp(buf, "track", 5) == 0) read_track_line(buf);
-    else if (std::strncmp(buf, "tipline", 7) == 0) read_tip_line(buf);
-    else read_line(buf, id_offset, state);
+    else if (!break_data.read_global(buf, error, SECTION)) read_line(buf, id_offset, state);
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
   lines_read += n;
@@ -202,10 +187,10 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   long long id = 0, s = -1, partner = 0, flags = 0;
   double theta = 0.0, l0 = 0.0, a0 = 0.0;
   std::array<double, 6> f = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  bool ok = in.next(id) && in.next(s) && (s >= 0 || (s == -1 && file_has_track));
-  double ref[2] = {0.0, 0.0};
-  if (ok && s == -1) {
-    ok = in.next(ref[0]) && in.next(ref[1]);
+  bool ok = in.next(id) && in.next(s) && (s >= 0 || break_data.values_of(s) > 0);
+  double extra[BrittleBreakData::VALUES];
+  if (ok && s < 0) {
+    for (int c = 0; c < break_data.values_of(s) && ok; c++) ok = in.next(extra[c]);
   } else if (ok && s == 0) {
     ok = in.next(theta);
     for (int c = 0; c < 6 && ok && file_has_forces; c++) ok = in.next(f[c]);
@@ -220,7 +205,7 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
     error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is none of "
                       "'atom-ID 0 theta{}', 'atom-ID slot 0', 'atom-ID slot partner-ID flags l0 a0'{}",
                utils::trim(line), SECTION, file_has_forces ? " fx fy fz tx ty tz" : "",
-               file_has_track ? ", 'atom-ID -1 X Y'" : "");
+               break_data.row_forms());
   const long long tag = id + id_offset;
   if (tag <= 0 || tag > atom->map_tag_max)
     error->all(FLERR, "Bond brittle: atom ID {} in the data file's {} section is not an atom of "
@@ -232,8 +217,8 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
   const int i = atom->map((tagint) tag);
   if (i < 0 || i >= atom->nlocal) return;
   lines_of_atom[(tagint) tag]++;
-  if (s == -1) {
-    read_reference[(tagint) tag] = {ref[0], ref[1]};
+  if (s < 0) {
+    break_data.keep_row((tagint) tag, s, extra);
     return;
   }
   if (s == 0) {
@@ -251,7 +236,7 @@ void FixBrittleState::read_line(char *line, tagint id_offset, BrittleState &stat
 // file drops it)
 void FixBrittleState::check_complete()
 {
-  const int want = 1 + announced_slots + (file_has_track ? 1 : 0);
+  const int want = 1 + announced_slots + break_data.rows_per_atom_read();
   tagint bad[2] = {0, 0};
   for (const auto &a : lines_of_atom)
     if (a.second != want && a.first > bad[0]) {
@@ -263,7 +248,7 @@ void FixBrittleState::check_complete()
   MPI_Allreduce(&mine, &atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   tagint any[2];
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
-  const bigint global = 1 + (file_has_track ? 1 + file_track_lines : 0);    // forces, track, tip lines
+  const bigint global = 1 + break_data.global_lines_read();    // the forces line, fix brittle/break's
   const bigint expected = (announced_lines - global) / want;
   if (any[0] || atoms != expected || (announced_lines - global) % want)
     error->all(FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
@@ -291,63 +276,9 @@ void FixBrittleState::read_forces_line(char *line)
                utils::trim(line), SECTION);
   }
   read_forces.clear();
-  // the section's first line: no track state unless a "track" line follows
-  // (read_data reads the header twice, the sections once, so not reset there)
-  file_has_track = false;
-  file_track_lines = 0;
-  read_lines.clear();
-  read_reference.clear();
-}
-
-// "track N": pairs track's state follows, N tip lines and a reference row per atom
-void FixBrittleState::read_track_line(char *line)
-{
-  long long n = -1;
-  if (std::sscanf(line, "track %lld", &n) != 1 || n < 0)
-    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'track N'",
-               utils::trim(line), SECTION);
-  file_has_track = true;
-  file_track_lines = n;
-  read_lines.clear();
-  read_reference.clear();
-}
-
-// "tipline A B l0 l1 l2 l3": a broken bond's tip line (brittle_tip_track.h)
-void FixBrittleState::read_tip_line(char *line)
-{
-  Numbers in(line + 7);
-  long long a = 0, b = 0;
-  double v[4];
-  bool ok = file_has_track && in.next(a) && in.next(b) && a > 0 && b > 0;
-  for (int c = 0; c < 4 && ok; c++) ok = in.next(v[c]);
-  if (!ok || !in.at_end() || (bigint) read_lines.size() / 6 >= file_track_lines)
-    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'tipline A B l0 "
-                      "l1 l2 l3' after a 'track N' line (N of them)",
-               utils::trim(line), SECTION);
-  read_lines.insert(read_lines.end(), {(double) a, (double) b, v[0], v[1], v[2], v[3]});
-}
-
-void FixBrittleState::hand_over_track(FixBrittleBreak *to)
-{
-  if (!file_has_track) return;    // alike on every rank
-  file_has_track = false;
-  bigint missing = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (!read_reference.count(atom->tag[i])) missing++;
-  MPI_Allreduce(&missing, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (all == 0) {
-    for (int i = 0; i < atom->nlocal; i++) {
-      const auto &r = read_reference[atom->tag[i]];
-      to->set_reference_position(i, r[0], r[1]);
-    }
-    to->restore_track_lines(read_lines);
-  } else if (comm->me == 0) {
-    utils::logmesg(lmp, "Bond brittle: the data file's pairs track reference positions are not "
-                        "put back: {} atoms moved to other ranks since read_data (the positions "
-                        "at this setup are taken as the lattice at rest)\n", all);
-  }
-  read_reference.clear();
-  read_lines.clear();
+  // the section's first line: no fix brittle/break state unless its lines
+  // follow (read_data reads the header twice, the sections once, so not there)
+  break_data.reset();
 }
 
 void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
@@ -373,10 +304,8 @@ void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
 
 void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
 {
-  const FixBrittleBreak *track = track_source();
-  writes_track = track != nullptr;
-  written_lines = track ? track->track_lines() : std::vector<double>();
-  nx = atom->nlocal * (1 + slots() + (writes_track ? 1 : 0));
+  break_data.capture(modify);
+  nx = atom->nlocal * (1 + slots() + break_data.rows_per_atom());
   ny = COLUMNS;
   // (every rank calls this) the forces of the last step, if they are the state's
   const int ifix = modify->find_fix(FixBrittleContinue::FIX_ID);
@@ -389,7 +318,6 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 {
   BrittleState state;
   state.bind(lmp);
-  const FixBrittleBreak *track = writes_track ? track_source() : nullptr;
   FixBrittleContinue *forces = nullptr;
   if (writes_forces)
     forces = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
@@ -401,15 +329,8 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
     row[1] = ubuf(0).d;
     row[2] = state.theta(i);
     for (int c = 0; c < 6; c++) row[3 + c] = writes_forces ? forces->forces_of(i)[c] : 0.0;
-    if (writes_track) {
-      const double *ref = track->reference_position(i);
-      row = buf[r++];
-      row[0] = id;
-      row[1] = ubuf(-1).d;
-      row[2] = ref[0];
-      row[3] = ref[1];
-      for (int c = 4; c < COLUMNS; c++) row[c] = 0.0;
-    }
+    row[9] = 0.0;
+    r += break_data.pack(i, id, buf + r);
     for (int s = 0; s < state.nslots; s++) {
       row = buf[r++];
       row[0] = id;
@@ -418,7 +339,7 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
       row[3] = ubuf(state.flags(i, s)).d;
       row[4] = state.l0(i, s);
       row[5] = state.a0(i, s);
-      row[6] = row[7] = row[8] = 0.0;
+      row[6] = row[7] = row[8] = row[9] = 0.0;
     }
   }
 }
@@ -426,8 +347,9 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
   fmt::print(fp,
-             "\n{} # forces yes|no [digest] | [track N | tipline A B l0 l1 l2 l3] | atom-ID 0 theta "
-             "[fx fy fz tx ty tz] | [atom-ID -1 X Y] | atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
+             "\n{} # forces yes|no [digest] | [track N | tipline A B l0 l1 l2 l3 | crossing STEP] | "
+             "atom-ID 0 theta [fx fy fz tx ty tz] | [atom-ID -1 X Y | atom-ID -2|-3 (partner-ID ratio) x4] | "
+             "atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());
 }
 
@@ -436,20 +358,14 @@ void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int
   if (index == 1) {    // rank 0's rows come first
     if (writes_forces) fmt::print(fp, "forces yes {}\n", written_digest);
     else fmt::print(fp, "forces no\n");
-    if (writes_track) {
-      fmt::print(fp, "track {}\n", written_lines.size() / 6);
-      for (size_t q = 0; q < written_lines.size(); q += 6)
-        fmt::print(fp, "tipline {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", (tagint) written_lines[q],
-                   (tagint) written_lines[q + 1], written_lines[q + 2], written_lines[q + 3],
-                   written_lines[q + 4], written_lines[q + 5]);
-    }
+    break_data.write_global(fp);
   }
   for (int k = 0; k < n; k++) {
     const double *row = buf[k];
     const tagint id = (tagint) ubuf(row[0]).i;
     const int s = (int) ubuf(row[1]).i;
-    if (s == -1) {
-      fmt::print(fp, "{} -1 {:.17g} {:.17g}\n", id, row[2], row[3]);
+    if (s < 0) {
+      BrittleBreakData::write_row(fp, id, s, row + 2);
       continue;
     }
     if (s == 0 && writes_forces) {

@@ -18,15 +18,15 @@
    The section also carries the forces and torques of the last step, as
    restart files do (fix brittle/continue), with the digest of the state
    they belong to, so that a run continued from a data file starts from
-   the same half kick as the unsplit run. Under fix brittle/break's pairs
-   track it carries the tips' reference positions and lines too, as restart
-   files do: a line "track N", N lines "tipline A B ...", and per atom
-   "atom-ID -1 X Y".
+   the same half kick as the unsplit run. It carries fix brittle/break's
+   pairs track and timing crossing state too, as restart files do
+   (brittle_break_data.h).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_BRITTLE_STATE_H
 #define LMP_FIX_BRITTLE_STATE_H
 
+#include "brittle_break_data.h"
 #include "fix_property_atom.h"
 
 #include <array>
@@ -43,7 +43,7 @@ class FixBrittleState : public FixPropertyAtom {
   // the lines of the section: first "forces yes DIGEST" or "forces no",
   // then per atom "atom-ID 0 theta [fx fy fz tx ty tz]", and per slot
   // s = 1..N "atom-ID s partner-ID flags l0 a0", "atom-ID s 0" if empty
-  static constexpr int COLUMNS = 9;    // packed per line: ID, s, then up to 7 values
+  static constexpr int COLUMNS = 10;    // packed per line: ID, s, then up to 8 values
 
   // "fix ID group property/atom ..." made as this class
   static void add(class LAMMPS *, const std::string &command);
@@ -55,9 +55,9 @@ class FixBrittleState : public FixPropertyAtom {
   // (on every rank) give the forces read from a data file to fix
   // brittle/continue, once, if every owned atom has them
   void hand_over_forces(class FixBrittleContinue *);
-  // (on every rank) give fix brittle/break the pairs track state read from
-  // a data file (reference positions, tip lines), once, if every owned atom has it
-  void hand_over_track(class FixBrittleBreak *);
+  // (on every rank) give fix brittle/break its state read from a data file
+  // (pairs track, timing crossing), once, if every owned atom has it
+  void hand_over_break(class FixBrittleBreak *to) { break_data.hand_over(to, lmp); }
 
   void read_data_header(char *) override;
   bigint read_data_skip_lines(char *) override;
@@ -78,15 +78,7 @@ class FixBrittleState : public FixPropertyAtom {
   bool file_has_forces;
   uint64_t file_digest;
   std::unordered_map<tagint, std::array<double, 6>> read_forces;
-  // pairs track: written, the fix's tip lines (6 doubles each) if it writes
-  // reference rows; read, whether the file has them, its lines and the owned
-  // atoms' reference positions
-  bool writes_track;
-  std::vector<double> written_lines;
-  bool file_has_track;
-  bigint file_track_lines;
-  std::vector<double> read_lines;
-  std::unordered_map<tagint, std::array<double, 2>> read_reference;
+  BrittleBreakData break_data;    // fix brittle/break's part, written and read
   // lines read of the announced ones, and per owned atom (each needs 1 + slots)
   bigint lines_read;
   std::unordered_map<tagint, int> lines_of_atom;
@@ -95,9 +87,7 @@ class FixBrittleState : public FixPropertyAtom {
   bool ours(const char *keyword) const;
   void read_line(char *line, tagint id_offset, class BrittleState &state);
   void read_forces_line(char *line);
-  void read_track_line(char *line);
-  void read_tip_line(char *line);
-  class FixBrittleBreak *track_source() const;
+
 };
 
 }    // namespace LAMMPS_NS

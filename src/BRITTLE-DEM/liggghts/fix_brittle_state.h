@@ -45,7 +45,7 @@ class FixBrittleState : public Fix {
 
   // no data file carries forces in LIGGGHTS
   void hand_over_forces(class FixBrittleContinue *) {}
-  void hand_over_track(class FixBrittleBreak *) {}
+  void hand_over_break(class FixBrittleBreak *) {}
 
   const std::string &array_name() const { return name; }
   int columns() const { return ncols; }
