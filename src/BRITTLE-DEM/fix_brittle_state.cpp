@@ -347,8 +347,8 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
   fmt::print(fp,
-             "\n{} # forces yes|no [digest] | [track N | tipline A B l0 l1 l2 l3 | crossing STEP] | "
-             "atom-ID 0 theta [fx fy fz tx ty tz] | [atom-ID -1 X Y | atom-ID -2|-3 (partner-ID ratio) x4] | "
+             "\n{} # forces yes|no [digest] | [track N | tipline A B l0..l3 | crossing STEP] | "
+             "atom-ID 0 theta [fx fy fz tx ty tz] | [atom-ID -1 X Y | atom-ID -2|-3 (partner ratio)x4] | "
              "atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());
 }
