@@ -237,6 +237,10 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME restart_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
   set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # a second run command continues the run (pairs track's tracker built anew at its setup)
+  add_test(NAME second_run_continues_the_run
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} second_run)
+  set_tests_properties(second_run_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
   # pairs track, timing crossing split by a data file: its section carries their state as well
   add_test(NAME data_file_continues_the_run_track
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_track)

@@ -20,6 +20,9 @@ With "data_track" (or "data_crossing") pairs track (timing crossing) is
 split by a data file, which must carry the reference positions and tip
 lines (the last check's step and ratios) as restart files do.
 
+With "second_run" the split is a second run command in the same input
+(pairs intact, track and timing crossing, damped and undamped).
+
 With "crossing" it uses timing crossing, checked every 4 steps (and
 splits at the step before a rupture too, between two checks): each disk's
 bond ratios at the
@@ -46,6 +49,7 @@ import numpy as np
 
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
 mode = sys.argv[4] if len(sys.argv) > 4 else ""
+
 via_data = mode in ("data", "data_track", "data_crossing")
 track = mode in ("track", "data_track")
 crossing = mode in ("crossing", "data_crossing")
@@ -84,6 +88,49 @@ def sequence(lines):
 def state(path):
     return np.loadtxt(path, skiprows=9)
 
+
+def units(a, b):
+    """two records' K apart, in units of the last of its 10 printed digits"""
+    x, y = float(a.split()[5]), float(b.split()[5])
+    return abs(x - y) / 10 ** (math.floor(math.log10(abs(y))) - 9)
+
+
+def second_run():
+    """A run split by a second run command in the same input, damped and undamped: under
+    each rule the end positions within 1e-12 d of the single run's and the same rupture
+    records. The second run's setup must put back the last step's forces (fix
+    brittle/continue: a bond broken at the split still acts in the next half kick, and the
+    dampers used half-step velocities), and pairs track's crack tracker must be built anew
+    there, since setup sorts the atoms (and sets neighbor->ncalls back to 0)."""
+    with tempfile.TemporaryDirectory() as d:
+        for damp, opts in [(damp, opts) for damp in (0.05, 0.0) for opts in
+                           ((("pairs", "intact"),), (("pairs", "track"),), (("timing", "crossing"), ("check", 4)))]:
+            opts = (("damp", damp),) + opts
+            name = "_".join(str(v) for _, v in opts).replace(".", "")
+            run(d, 1, ("out", f"one{name}"), ("every", 1000), ("final", f"one{name}_final"), *opts)
+            steps = [int(l.split()[0]) for l in records(os.path.join(d, f"one{name}.ruptures"))]
+            split = steps[len(steps) // 2] if steps else 500
+            run(d, 1, ("out", f"two{name}"), ("every", 1000), ("split", split),
+                ("final", f"two{name}_final"), *opts)
+            dx = np.abs(state(os.path.join(d, f"one{name}_final"))[:, 1:3] -
+                        state(os.path.join(d, f"two{name}_final"))[:, 1:3]).max()
+            check(dx < 1e-12 and len(steps) > 3, f"{name}: two runs split at step {split} end within {dx:.1e} d of one run "
+                                                  f"({len(steps)} ruptures)")
+            a, b = records(os.path.join(d, f"one{name}.ruptures")), records(os.path.join(d, f"two{name}.ruptures"))
+            if "track" in name and a != b:
+                # the second run's setup sorts the atoms: forces summed in another order move
+                # positions by 1e-14 d, a tip's K (from u = x - X) by 1e-11: its 10th digit
+                worst = max((units(p, q) for p, q in zip(a, b)), default=0.0)
+                check(sequence(a) == sequence(b) and worst < 1.01,
+                      f"{name}: ... the same ruptures (steps, atoms), K apart by at most {worst:.2f} of its last printed digit")
+            else:
+                check(a == b, f"{name}: ... with the same rupture records")
+    print(f"{'FAILED: ' + str(len(failures)) if failures else 'all passed'}")
+    sys.exit(1 if failures else 0)
+
+
+if mode == "second_run":
+    second_run()
 
 with tempfile.TemporaryDirectory() as d:
     for damp in ((0.05,) if track else (0.05, 0.0)):
@@ -140,9 +187,6 @@ with tempfile.TemporaryDirectory() as d:
                         # continued run's 1e-14 d in positions (forces summed in another
                         # order) are 1e-11 of K: the 10 printed digits may round apart
                         # apart: in units of the last of the 10 printed digits
-                        def units(a, b):
-                            x, y = float(a.split()[5]), float(b.split()[5])
-                            return abs(x - y) / 10 ** (math.floor(math.log10(abs(y))) - 9)
                         worst = max((units(a, b) for a, b in zip(got_records, want_records)), default=0.0)
                         check(sequence(got_records) == sequence(want_records) and len(want_records) > 0
                               and worst < 1.01,

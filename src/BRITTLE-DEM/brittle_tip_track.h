@@ -70,6 +70,10 @@ class BrittleTipTrack : protected Pointers {
   // owned disk k lies within r_in of a tip: its pairs do not nucleate
   bool near_tip(int k) const { return near[k] != 0; }
   // the triangle of disk k and its partners i, j (local indices) has a broken edge
+  // at a run's setup: the atoms may have been sorted and the neighbor lists
+  // rebuilt, and Verlet::setup sets neighbor->ncalls back to 0, so the next
+  // prepare builds the tracker anew
+  void invalidate() { tracker.reset(); }
   bool entered(int k, int i, int j) const;
   // the tips of this rank (their smallest-ID disk is owned) with K_eq > 0
   std::vector<Advance> tips() const;
@@ -89,7 +93,7 @@ class BrittleTipTrack : protected Pointers {
   std::vector<double> ref, disp, slots;
   int nslots = 0;
   std::unique_ptr<BrittleDEM::CrackTracker> tracker;
-  bigint built_at = -1;    // neighbor->ncalls when the tracker was built
+  bigint built_at = -1;    // neighbor->ncalls when the tracker was built (within a run)
   int built_nall = -1;
   // the tracker's links: their local ends, the slots holding them, type
   struct Link {

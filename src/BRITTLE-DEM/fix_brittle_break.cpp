@@ -297,6 +297,7 @@ void FixBrittleBreak::setup(int)
     if (store) store->hand_over_break(this);
   }
   if (tips && !reference_set) set_reference();
+  if (tips) tips->invalidate();
   check(false);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
   lattice_checked = true;
