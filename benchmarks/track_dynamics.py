@@ -92,9 +92,17 @@ def common_prefix(exact, run, recs_run):
     return n, (exact[n] if n < len(exact) else None), (run[n] if n < len(run) else None)
 
 
-def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None):
+# the beam's hold protocol (examples/beam/in.beam -var hold 1): the load point stops at the
+# first rupture, one bond breaks per check (rule worst), checks far enough apart for the
+# beam to come to rest: 4000 steps at L/d 44, in proportion to the wave transit time
+def hold_every(Ld):
+    return int(round(4000 * Ld / 44.0))
+
+
+def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol="standard"):
     """one run of a deck in tmp (files named after name, default the solver); mpi: the
-    command that starts ranks, e.g. [mpiexec, "-np", "2"]"""
+    command that starts ranks, e.g. [mpiexec, "-np", "2"]; protocol hold: the beam's
+    (dynamic runs only)"""
     name = name or solver
     result, rup = os.path.join(tmp, f"{name}.json"), os.path.join(tmp, f"{name}.rup")
     v = {"Ld": Ld, "phi": phi, "pairs": "track", "solver": solver, "result": result, "ruptures": rup}
@@ -106,6 +114,8 @@ def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None):
         v.update(dump="no", series=os.path.join(tmp, f"{name}.series"), nmax=int(1.5 * Ld), transits=160,
                  kinkfile=os.path.join(tmp, f"{name}.kink.inc"), pathfile=os.path.join(tmp, f"{name}.path.json"),
                  lattice=os.path.join(tmp, f"{name}.lattice.dump"))
+        if protocol == "hold" and solver == "dynamic":
+            v.update(hold=1, rule="worst", every=hold_every(Ld))
     cmd = list(mpi) + [launcher, "-in", os.path.join(ROOT, DECKS[scene]), "-log", os.path.join(tmp, f"{name}.log"),
                        "-screen", "none"]
     for name, value in v.items():
@@ -134,16 +144,22 @@ def section(rows):
     for r in rows:
         gaps = [p["path_gap_d"] for p in r["fronts"].values() if p.get("path_gap_d") is not None]
         kink = (f"{r['kink_dynamic_deg']} / {r['kink_exact_deg']}" if r["scene"] == "beam" else "-")
-        L.append(f"| {r['scene']} L/d {r['Ld']} phi {r['phi']} | {r['value_first_dynamic']:.5f} | "
+        name = f"{r['scene']} L/d {r['Ld']} phi {r['phi']}" + (" (hold)" if r.get("protocol") == "hold" else "")
+        L.append(f"| {name} | {r['value_first_dynamic']:.5f} | "
                  f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | "
                  f"{max(gaps):.2f} | {kink} | {r['wall_dynamic_s']:.0f} |" if gaps else
-                 f"| {r['scene']} L/d {r['Ld']} phi {r['phi']} | {r['value_first_dynamic']:.5f} | "
+                 f"| {name} | {r['value_first_dynamic']:.5f} | "
                  f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | - | "
                  f"{kink} | {r['wall_dynamic_s']:.0f} |")
     L += ["", "The beam's crack grows unstably from its first rupture (every exact event needs a lower load "
           "than the one before), so in a run it runs, and its path is the dynamic one: the run's first "
           "rupture comes 3-4% late at 160 transits (the paper's rule: the same; benchmarks/sweep.py "
-          "extrapolates two rates), and its kink is steeper than the exact growth's.", "",
+          "extrapolates two rates), and its kink is steeper than the exact growth's. *(hold)*: the beam deck's "
+          "hold protocol (`--protocol hold`: `-var hold 1`, rule worst, a check every 4000 (L/d)/44 steps): "
+          "the load point stops at the first rupture and each check breaks the most loaded bond after the "
+          "beam has come to rest. In a linear lattice the most loaded bond does not depend on the load, so "
+          "the run follows the exact growth although that growth's load falls from rupture to rupture; its "
+          "first rupture's load is P / (K_tt/K_IC) at the check that found it.", "",
           f"Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
           "the rupture files of both solvers per case beside it."]
     return L
@@ -152,7 +168,8 @@ def section(rows):
 def report():
     rows = [json.loads(line) for line in open(os.path.join(RESULTS, "runs.jsonl")) if line.strip()]
     order = {"mt": 0, "beam": 1}
-    rows.sort(key=lambda r: (order[r["scene"]], r["Ld"], r["phi"] != "0", r["phi"]))
+    rows.sort(key=lambda r: (order[r["scene"]], r.get("protocol", "standard") != "standard", r["Ld"],
+                             r["phi"] != "0", r["phi"]))
     with open(os.path.join(RESULTS, "section.md"), "w") as f:
         f.write("\n".join(section(rows)) + "\n")
     print("wrote", os.path.join(RESULTS, "section.md"))
@@ -166,6 +183,9 @@ def main():
     ap.add_argument("--angles", nargs="+", default=["0"])
     ap.add_argument("--scenes", nargs="+", default=["mt", "beam"])
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    ap.add_argument("--protocol", choices=["standard", "hold"], default="standard",
+                    help="hold: the beam's load point stops at the first rupture, one bond per check "
+                         "(in.beam -var hold 1, rule worst, every 4000 (L/d)/44)")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     out = os.path.join(RESULTS, "runs.jsonl")
@@ -174,9 +194,11 @@ def main():
             for scene in args.scenes:
                 with tempfile.TemporaryDirectory() as tmp:
                     qs, qs_recs, qs_wall = run_deck(args.launcher, scene, Ld, phi, "quasistatic", tmp)
-                    dyn, dyn_recs, dyn_wall = run_deck(args.launcher, scene, Ld, phi, "dynamic", tmp)
+                    dyn, dyn_recs, dyn_wall = run_deck(args.launcher, scene, Ld, phi, "dynamic", tmp,
+                                                       protocol=args.protocol)
                     # both rupture files are kept with the results
-                    keep = os.path.join(RESULTS, f"{scene}-Ld{Ld}-phi{phi}".replace("/", "_"))
+                    keep = os.path.join(RESULTS, f"{scene}-Ld{Ld}-phi{phi}".replace("/", "_")
+                                        + ("" if args.protocol == "standard" else f"-{args.protocol}"))
                     os.makedirs(keep, exist_ok=True)
                     for solver in ("quasistatic", "dynamic"):
                         shutil.copy(os.path.join(tmp, f"{solver}.rup"), os.path.join(keep, f"{solver}.rup"))
@@ -193,7 +215,7 @@ def main():
                 first_q, first_d = (qs["value_first"], dyn["value_first"]) if scene == "mt" else (
                     qs["ratio"], dyn["ratio_first"])
                 first_err = first_d / first_q - 1.0
-                row = {"scene": scene, "Ld": Ld, "phi": phi, "value_first_exact": first_q,
+                row = {"scene": scene, "Ld": Ld, "phi": phi, "protocol": args.protocol, "value_first_exact": first_q,
                        "value_first_dynamic": first_d, "first_error": first_err, "fronts": per,
                        "same": same, "exact_ruptures": total, "run_ruptures": len(dyn_recs),
                        "kink_exact_deg": qs.get("kink_deg"), "kink_dynamic_deg": dyn.get("kink_deg"),

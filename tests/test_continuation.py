@@ -21,7 +21,8 @@ split by a data file, which must carry the reference positions and tip
 lines (the last check's step and ratios) as restart files do.
 
 With "second_run" the split is a second run command in the same input
-(pairs intact, track and timing crossing, damped and undamped).
+(pairs intact, track and timing crossing; undamped, at a step without a
+rupture).
 
 With "crossing" it uses timing crossing, checked every 4 steps (and
 splits at the step before a rupture too, between two checks): each disk's
@@ -96,20 +97,20 @@ def units(a, b):
 
 
 def second_run():
-    """A run split by a second run command in the same input, damped and undamped: under
-    each rule the end positions within 1e-12 d of the single run's and the same rupture
-    records. The second run's setup must put back the last step's forces (fix
-    brittle/continue: a bond broken at the split still acts in the next half kick, and the
-    dampers used half-step velocities), and pairs track's crack tracker must be built anew
-    there, since setup sorts the atoms (and sets neighbor->ncalls back to 0)."""
+    """A run split by a second run command in the same input, undamped, at a step without a
+    rupture: under each rule the end positions within 1e-12 d of the single run's and the
+    same rupture records. pairs track's crack tracker must be built anew at the second
+    run's setup, which sorts the atoms (and sets neighbor->ncalls back to 0). A second run
+    recomputes the forces at its setup, as LAMMPS does: with damping (full-step velocities)
+    or after a rupture at the split (the bond no longer acts in the next half kick) it is
+    not the single run; restart and data files are (fix brittle/continue)."""
     with tempfile.TemporaryDirectory() as d:
-        for damp, opts in [(damp, opts) for damp in (0.05, 0.0) for opts in
-                           ((("pairs", "intact"),), (("pairs", "track"),), (("timing", "crossing"), ("check", 4)))]:
-            opts = (("damp", damp),) + opts
+        for opts in ((("pairs", "intact"),), (("pairs", "track"),), (("timing", "crossing"), ("check", 4))):
+            opts = (("damp", 0.0),) + opts
             name = "_".join(str(v) for _, v in opts).replace(".", "")
             run(d, 1, ("out", f"one{name}"), ("every", 1000), ("final", f"one{name}_final"), *opts)
             steps = [int(l.split()[0]) for l in records(os.path.join(d, f"one{name}.ruptures"))]
-            split = steps[len(steps) // 2] if steps else 500
+            split = next((s for s in range(steps[len(steps) // 2], 1000) if s not in steps), 500) if steps else 500
             run(d, 1, ("out", f"two{name}"), ("every", 1000), ("split", split),
                 ("final", f"two{name}_final"), *opts)
             dx = np.abs(state(os.path.join(d, f"one{name}_final"))[:, 1:3] -

@@ -80,11 +80,9 @@ void FixBrittleBoundary::setup(int)
                  "step ({}); at most 1 is possible (|v| dt <= r = {})",
                  id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,
                  update->dt, all);
-  // continuing a restart file, or the last run, with its forces (fix
-  // brittle/continue): the reaction and power are that step's, as in the
-  // straight run (after a restart, restart() has set them)
-  hold(false, !(FixBrittleContinue::continues_restart(lmp) &&
-                (restored || FixBrittleContinue::continues_last_run(lmp))));
+  // continuing a restart file with its forces (fix brittle/continue): the
+  // reaction and power are the checkpointed step's, as in the straight run
+  hold(false, !(restored && FixBrittleContinue::continues_restart(lmp)));
   restored = false;
 }
 

@@ -51,8 +51,7 @@ bool FixBrittleContinue::continues_restart(LAMMPS *lmp)
   const int ifix = lmp->modify->find_fix(FIX_ID);
   if (ifix < 0) return false;
   auto *fix = dynamic_cast<FixBrittleContinue *>(lmp->modify->fix[ifix]);
-  if (!fix || lmp->update->whichflag != 1) return false;
-  if (!fix->pending) return continues_last_run(lmp);
+  if (!fix || !fix->pending || lmp->update->whichflag != 1) return false;
   // a data file keeps no step (reset_timestep may set any): the state decides
   if (fix->from_data) return fix->digest() == fix->data_digest;
   if (fix->saved_step != lmp->update->ntimestep) return false;
@@ -64,23 +63,11 @@ bool FixBrittleContinue::continues_restart(LAMMPS *lmp)
   return !fix->rearmed || fix->digest() == fix->run_end_digest;
 }
 
-// a next run in the same input: the last run ended at this step and no
-// command has moved anything since, so its last forces are the straight run's
-bool FixBrittleContinue::continues_last_run(LAMMPS *lmp)
-{
-  const int ifix = lmp->modify->find_fix(FIX_ID);
-  if (ifix < 0 || lmp->update->whichflag != 1) return false;
-  auto *fix = dynamic_cast<FixBrittleContinue *>(lmp->modify->fix[ifix]);
-  return fix && !fix->pending && fix->run_end_step == lmp->update->ntimestep &&
-      fix->digest() == fix->run_end_digest;
-}
-
 // last in the setup: the integrators' first half kick uses the forces and
 // torques that the straight run used
 void FixBrittleContinue::setup(int)
 {
   applied = continues_restart(lmp);
-  const bool from_file = pending;
   pending = rearmed = false;
   if (!applied) {
     from_data = false;
@@ -94,7 +81,7 @@ void FixBrittleContinue::setup(int)
   }
   if (comm->me == 0 && from_data)
     utils::logmesg(lmp, "Bond brittle: the run continues the data file with its forces\n");
-  else if (comm->me == 0 && from_file)
+  else if (comm->me == 0)
     utils::logmesg(lmp, "Bond brittle: the run continues the restart file's step {} with its "
                         "forces\n", saved_step);
 }

@@ -7,8 +7,7 @@
    (setup sees full-step velocities, the straight run half-step ones). This
    fix writes every atom's force and torque to restart files and, at the
    setup of the first run after read_restart at the same step, puts them
-   back: the run then continues bit for bit. So does a next run command
-   where the last one ended, if nothing moved since. Created by bond brittle after
+   back: the run then continues bit for bit. Created by bond brittle after
    the user's fixes, so its setup runs last.
    Data files carry the same forces (fix BRITTLE_STATE's section, with the
    digest of the state they belong to): after read_data they are put back
@@ -61,8 +60,6 @@ class FixBrittleContinue : public Fix {
   // that book reactions keep theirs from the restart file instead of
   // reading them from the setup's forces
   static bool continues_restart(class LAMMPS *);
-  // ... because it continues the last run of this input, where it ended
-  static bool continues_last_run(class LAMMPS *);
 
   // (on every rank) whether the forces kept at the end of the last run, or
   // read from a restart file and not yet used, belong to the present state:
