@@ -99,7 +99,7 @@ def hold_every(Ld):
     return int(round(4000 * Ld / 44.0))
 
 
-def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol="standard"):
+def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol="standard", every=None):
     """one run of a deck in tmp (files named after name, default the solver); mpi: the
     command that starts ranks, e.g. [mpiexec, "-np", "2"]; protocol hold: the beam's
     (dynamic runs only)"""
@@ -115,7 +115,7 @@ def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol=
                  kinkfile=os.path.join(tmp, f"{name}.kink.inc"), pathfile=os.path.join(tmp, f"{name}.path.json"),
                  lattice=os.path.join(tmp, f"{name}.lattice.dump"))
         if protocol == "hold" and solver == "dynamic":
-            v.update(hold=1, rule="worst", every=hold_every(Ld))
+            v.update(hold=1, rule="worst", every=every or hold_every(Ld))
     cmd = list(mpi) + [launcher, "-in", os.path.join(ROOT, DECKS[scene]), "-log", os.path.join(tmp, f"{name}.log"),
                        "-screen", "none"]
     for name, value in v.items():
@@ -144,7 +144,8 @@ def section(rows):
     for r in rows:
         gaps = [p["path_gap_d"] for p in r["fronts"].values() if p.get("path_gap_d") is not None]
         kink = (f"{r['kink_dynamic_deg']} / {r['kink_exact_deg']}" if r["scene"] == "beam" else "-")
-        name = f"{r['scene']} L/d {r['Ld']} phi {r['phi']}" + (" (hold)" if r.get("protocol") == "hold" else "")
+        name = f"{r['scene']} L/d {r['Ld']} phi {r['phi']}" + (
+            f" (hold, every {r.get('every') or hold_every(r['Ld'])})" if r.get("protocol") == "hold" else "")
         L.append(f"| {name} | {r['value_first_dynamic']:.5f} | "
                  f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | "
                  f"{max(gaps):.2f} | {kink} | {r['wall_dynamic_s']:.0f} |" if gaps else
@@ -169,7 +170,7 @@ def report():
     rows = [json.loads(line) for line in open(os.path.join(RESULTS, "runs.jsonl")) if line.strip()]
     order = {"mt": 0, "beam": 1}
     rows.sort(key=lambda r: (order[r["scene"]], r.get("protocol", "standard") != "standard", r["Ld"],
-                             r["phi"] != "0", r["phi"]))
+                             r["phi"] != "0", r["phi"], r.get("every") or 0))
     with open(os.path.join(RESULTS, "section.md"), "w") as f:
         f.write("\n".join(section(rows)) + "\n")
     print("wrote", os.path.join(RESULTS, "section.md"))
@@ -186,6 +187,7 @@ def main():
     ap.add_argument("--protocol", choices=["standard", "hold"], default="standard",
                     help="hold: the beam's load point stops at the first rupture, one bond per check "
                          "(in.beam -var hold 1, rule worst, every 4000 (L/d)/44)")
+    ap.add_argument("--every", type=int, default=None, help="hold: the check interval (default 4000 (L/d)/44)")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     out = os.path.join(RESULTS, "runs.jsonl")
@@ -195,10 +197,11 @@ def main():
                 with tempfile.TemporaryDirectory() as tmp:
                     qs, qs_recs, qs_wall = run_deck(args.launcher, scene, Ld, phi, "quasistatic", tmp)
                     dyn, dyn_recs, dyn_wall = run_deck(args.launcher, scene, Ld, phi, "dynamic", tmp,
-                                                       protocol=args.protocol)
+                                                       protocol=args.protocol, every=args.every)
                     # both rupture files are kept with the results
                     keep = os.path.join(RESULTS, f"{scene}-Ld{Ld}-phi{phi}".replace("/", "_")
-                                        + ("" if args.protocol == "standard" else f"-{args.protocol}"))
+                                        + ("" if args.protocol == "standard" else f"-{args.protocol}")
+                                        + (f"-every{args.every}" if args.protocol == "hold" and args.every else ""))
                     os.makedirs(keep, exist_ok=True)
                     for solver in ("quasistatic", "dynamic"):
                         shutil.copy(os.path.join(tmp, f"{solver}.rup"), os.path.join(keep, f"{solver}.rup"))
@@ -215,7 +218,9 @@ def main():
                 first_q, first_d = (qs["value_first"], dyn["value_first"]) if scene == "mt" else (
                     qs["ratio"], dyn["ratio_first"])
                 first_err = first_d / first_q - 1.0
-                row = {"scene": scene, "Ld": Ld, "phi": phi, "protocol": args.protocol, "value_first_exact": first_q,
+                row = {"scene": scene, "Ld": Ld, "phi": phi, "protocol": args.protocol,
+                       "every": (args.every or hold_every(Ld)) if args.protocol == "hold" else None,
+                       "value_first_exact": first_q,
                        "value_first_dynamic": first_d, "first_error": first_err, "fronts": per,
                        "same": same, "exact_ruptures": total, "run_ruptures": len(dyn_recs),
                        "kink_exact_deg": qs.get("kink_deg"), "kink_dynamic_deg": dyn.get("kink_deg"),
