@@ -39,6 +39,31 @@ namespace {
 constexpr int PACK = 15;    // doubles per rupture in the all-gather
 // pairs track: a bond strain above this at the first setup means a loaded lattice
 constexpr double LOADED_STRAIN = 1.0e-8;
+
+// the loads that broken bonds' ends lose, summed per owned disk (in the order
+// the disks first come), each end's times weight(end); entry: the disk's
+// first end's entry(end)
+struct DiskLoads {
+  int k, entry;
+  double fx, fy, torque;
+};
+
+template <class Ends, class Weight, class Entry>
+std::vector<DiskLoads> summed_per_disk(const Ends &ends, Weight weight, Entry entry)
+{
+  std::vector<DiskLoads> out;
+  std::unordered_map<int, size_t> at;
+  for (const auto &e : ends) {
+    const auto found = at.emplace(e.k, out.size());
+    if (found.second) out.push_back({e.k, entry(e), 0.0, 0.0, 0.0});
+    DiskLoads &d = out[found.first->second];
+    const double w = weight(e);
+    d.fx += w * e.loads.fx;
+    d.fy += w * e.loads.fy;
+    d.torque += w * e.loads.torque;
+  }
+  return out;
+}
 BondSample sample(const BondBrittle::DiskBond &b)
 {
   return {b.ex, b.ey, b.N, b.T, b.dn, b.dt};
@@ -794,27 +819,17 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
   double **v = atom->v, **omega = atom->omega;
   const double half_dt = 0.5 * update->dt;
   std::vector<double> mine(2 * breaks.size(), 0.0), all(2 * breaks.size());
-  struct Kick {
-    int k, entry;
-    double fx, fy, torque;
-  };
-  std::vector<Kick> kicks;    // per owned disk of the broken bonds, in the list's order
-  std::unordered_map<int, size_t> kick_of;
-  for (const LostLoads &e : lost_loads(breaks)) {
+  const std::vector<LostLoads> lost = lost_loads(breaks);
+  auto entry_of = [](const LostLoads &e) { return (int) (2 * e.q + e.end); };
+  for (const LostLoads &e : lost) {
     const BondBrittle::DiskBond &d = *e.sample;
-    const int k = e.k, entry = (int) (2 * e.q + e.end);
-    mine[entry] = half_dt * end_power(d.ex, d.ey, e.l, e.l0, e.N, d.T, v[k][0], v[k][1], omega[k][2]);
-    const auto found = kick_of.emplace(k, kicks.size());
-    if (found.second) kicks.push_back({k, entry, e.loads.fx, e.loads.fy, e.loads.torque});
-    else {
-      Kick &c = kicks[found.first->second];
-      c.fx += e.loads.fx;
-      c.fy += e.loads.fy;
-      c.torque += e.loads.torque;
-    }
+    const int k = e.k;
+    mine[entry_of(e)] = half_dt * end_power(d.ex, d.ey, e.l, e.l0, e.N, d.T, v[k][0], v[k][1], omega[k][2]);
   }
+  // one kick per disk, of all the loads it lost
+  const std::vector<DiskLoads> kicks = summed_per_disk(lost, [](const LostLoads &) { return 1.0; }, entry_of);
   double **f = atom->f, **torque = atom->torque;
-  for (const Kick &c : kicks) {
+  for (const DiskLoads &c : kicks) {
     const double m = atom->rmass[c.k], inertia = disc_inertia(m, atom->radius[c.k]);
     const int k = c.k;
     mine[c.entry] += half_dt * half_dt *
@@ -843,27 +858,16 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
 void FixBrittleBreak::take_back_late_impulse(std::vector<Rupture> &breaks)
 {
   if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
-  struct Impulse {
-    int k, entry;
-    double px, py, L;
-  };
-  std::vector<Impulse> impulses;    // per owned disk of the late bonds, in the list's order
-  std::unordered_map<int, size_t> impulse_of;
-  for (const LostLoads &e : lost_loads(breaks)) {
-    const double late = breaks[e.q].late + 0.5 * update->dt;
-    const auto found = impulse_of.emplace(e.k, impulses.size());
-    if (found.second) impulses.push_back({e.k, (int) e.q, 0.0, 0.0, 0.0});
-    Impulse &p = impulses[found.first->second];
-    p.px -= late * e.loads.fx;
-    p.py -= late * e.loads.fy;
-    p.L -= late * e.loads.torque;
-  }
+  // per owned disk, the impulse its late bonds' loads gave: taken back
+  const std::vector<DiskLoads> impulses = summed_per_disk(
+      lost_loads(breaks), [&](const LostLoads &e) { return -(breaks[e.q].late + 0.5 * update->dt); },
+      [](const LostLoads &e) { return (int) e.q; });
   std::vector<double> mine(breaks.size(), 0.0), all(breaks.size());
   double **v = atom->v, **omega = atom->omega;
-  for (const Impulse &p : impulses) {
+  for (const DiskLoads &p : impulses) {
     const int k = p.k;
     const double m = atom->rmass[k], inertia = disc_inertia(m, atom->radius[k]);
-    const double dvx = p.px / m, dvy = p.py / m, dw = p.L / inertia;
+    const double dvx = p.fx / m, dvy = p.fy / m, dw = p.torque / inertia;
     mine[p.entry] += m * (v[k][0] * dvx + v[k][1] * dvy + 0.5 * (dvx * dvx + dvy * dvy)) +
         inertia * (omega[k][2] * dw + 0.5 * dw * dw);
     v[k][0] += dvx;
