@@ -92,7 +92,8 @@ def judged(r):
     if r["scene"] == "beam":
         first = r["ratio_first"] * r["reference"]          # P_first / (K_IC sqrt(L))
         return first, r["reference"], references.beam_pref_fe(r["Ld"])
-    x = eval(r["aL_name"])                                  # "n/22"
+    n, m = map(int, r["aL_name"].split("/"))                # "n/22"
+    x = n / m
     return r["value"], references.lefm_panel(r["scene"], x), references.lefm_panel_fe(r["scene"], x)
 
 

@@ -226,31 +226,23 @@ endif()
 # a restart is a continuation (issue 18): split at steps with and without a
 # rupture, damped and undamped, 1 and 2 ranks, written on 2 read on 1
 if(python_found AND MPIEXEC_EXECUTABLE)
-  add_test(NAME restart_continues_the_run
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
-  set_tests_properties(restart_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  # test_continuation.py MODE (its docstring): the deck split, the split run against the unsplit
+  function(continuation_test name)
+    add_test(NAME ${name}
+      COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} ${ARGN})
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  endfunction()
+  continuation_test(restart_continues_the_run)
   # the same split by write_data / read_data (the data file carries the forces too)
-  add_test(NAME data_file_continues_the_run
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data)
-  set_tests_properties(data_file_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  continuation_test(data_file_continues_the_run data)
   # pairs track: the reference positions and tip lines come back too
-  add_test(NAME restart_continues_the_run_track
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} track)
-  set_tests_properties(restart_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  continuation_test(restart_continues_the_run_track track)
   # a second run command continues the run (pairs track's tracker built anew at its setup)
-  add_test(NAME second_run_continues_the_run
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} second_run)
-  set_tests_properties(second_run_continues_the_run PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  continuation_test(second_run_continues_the_run second_run)
   # pairs track, timing crossing split by a data file: its section carries their state as well
-  add_test(NAME data_file_continues_the_run_track
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_track)
-  set_tests_properties(data_file_continues_the_run_track PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
-  add_test(NAME data_file_continues_the_run_crossing
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} data_crossing)
-  set_tests_properties(data_file_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
-  add_test(NAME restart_continues_the_run_crossing
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_continuation.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR} crossing)
-  set_tests_properties(restart_continues_the_run_crossing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  continuation_test(data_file_continues_the_run_track data_track)
+  continuation_test(data_file_continues_the_run_crossing data_crossing)
+  continuation_test(restart_continues_the_run_crossing crossing)
   # pairs track in a run against the exact solver, and on 2 ranks
   add_test(NAME tip_track_in_a_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_tip_track_dynamic.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
