@@ -34,7 +34,8 @@ using namespace BrittleDEM;
 BondBrittle::BondBrittle(LAMMPS *lmp) :
     Bond(lmp), youngs(nullptr), poisson(nullptr), thickness(nullptr), damping(nullptr),
     nslots(BrittleState::DEFAULT_SLOTS), any_damping(0), max_length(0.0), guard(0.5), overstep_error(1), restart_format(RESTART_FORMAT), accounting(0), dissipated(0.0), damper_power(0.0), booked_step(-1), sampling(0),
-    sample_stride(0), sample_view_next(0), slot_cache_build(-1), damper_memo{-1, 0.0, 0.0, 0.0, 0.0}
+    sample_stride(0), sample_view_next(0), sample_steps{-1, -1}, tracking(0), change_weight(1.0), change_reference_build(-1), change_step(-1),
+    slot_cache_build(-1), damper_memo{-1, 0.0, 0.0, 0.0, 0.0}
 {
   writedata = 1;
   BrittleHost::no_reinit(this);
@@ -118,6 +119,8 @@ void BondBrittle::compute(int eflag, int vflag)
   }
   const bool sample_now = sampling && sample_this_step();
   if (sample_now) {
+    if (tracking) swap_sample_buffers();    // the last samples become the previous ones
+    sample_steps[0] = update->ntimestep;
     sample_stride = std::max(atom->bond_per_atom, 1);
     if (sample_entries.size() < (size_t) nlocal * sample_stride)
       sample_entries.resize((size_t) atom->nmax * sample_stride);
@@ -131,6 +134,11 @@ void BondBrittle::compute(int eflag, int vflag)
     slot_cache_build = neighbor->ncalls;
   }
 
+  // skip: how far each bond has moved since the reference (the last check)
+  const bool measure = sample_now && tracking && change_reference_build == neighbor->ncalls &&
+      change_reference.size() >= 3 * (size_t) nbondlist;
+  BondChange change;
+
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
@@ -143,6 +151,14 @@ void BondBrittle::compute(int eflag, int vflag)
 
     const BondResponse b = respond(type, i, j, owner, s);
     if (sample_now) keep_sample(n, i, j, nlocal, type, b);
+    if (measure) {
+      const double *r = &change_reference[3 * (size_t) n];
+      if (!b.broken) change.d = std::max(change.d, std::fabs(b.k.dn - r[0]) + change_weight * std::fabs(b.k.dt - r[1]));
+      double turn = b.k.angle - r[2];
+      if (turn > BrittleDEM::PI) turn -= 2.0 * BrittleDEM::PI;
+      else if (turn < -BrittleDEM::PI) turn += 2.0 * BrittleDEM::PI;
+      change.angle = std::max(change.angle, std::fabs(turn));
+    }
     if (b.open) continue;    // an open crack carries no load
     if (b.face) {
       apply_face_contact(b, type, i, j, nlocal, count_dissipation);
@@ -180,6 +196,10 @@ void BondBrittle::compute(int eflag, int vflag)
                        nlocal);
 
     load(contact_loads(k, l0, N, T), i, j, nlocal, ebond);
+  }
+  if (measure) {
+    change_now = change;
+    change_step = update->ntimestep;
   }
 }
 
@@ -284,6 +304,39 @@ void BondBrittle::request_samples(int every)
   every = std::max(every, 1);
   if (std::find(sample_every.begin(), sample_every.end(), every) == sample_every.end())
     sample_every.push_back(every);
+}
+
+void BondBrittle::swap_sample_buffers()
+{
+  std::swap(previous_samples.stride, sample_stride);
+  previous_samples.bonds.swap(bond_samples);
+  previous_samples.entries.swap(sample_entries);
+  previous_samples.count.swap(sample_count);
+  std::swap(sample_steps[0], sample_steps[1]);
+}
+
+void BondBrittle::set_change_reference()
+{
+  change_reference_build = -1;
+  if (sample_steps[0] != update->ntimestep) return;    // no samples of this step
+  const int nbondlist = neighbor->nbondlist;
+  int **bondlist = neighbor->bondlist;
+  change_reference.resize(3 * (size_t) nbondlist);
+  for (int n = 0; n < nbondlist; n++) {
+    if (bondlist[n][2] <= 0) continue;
+    const SampledBond &b = bond_samples[n];
+    change_reference[3 * (size_t) n] = b.dn;
+    change_reference[3 * (size_t) n + 1] = b.dt;
+    change_reference[3 * (size_t) n + 2] = b.angle;
+  }
+  change_reference_build = neighbor->ncalls;
+}
+
+bool BondBrittle::changes_now(BondChange &out) const
+{
+  if (change_step != update->ntimestep || change_reference_build != neighbor->ncalls) return false;
+  out = change_now;
+  return true;
 }
 
 // every force computation but the time steps of a run (setup, run 0,

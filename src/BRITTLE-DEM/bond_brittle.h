@@ -19,6 +19,7 @@ BondStyle(brittle,BondBrittle);
 #include "brittle_contact_law.h"
 #include "brittle_face_contact.h"
 #include "brittle_state.h"
+#include "brittle_check_skip.h"
 
 #include <vector>
 
@@ -97,6 +98,28 @@ class BondBrittle : public Bond {
     return n;
   }
   int sampled_count(int k) const { return sample_count[k]; }
+  // fix brittle/break skip (brittle_check_skip.h): each bond's dn, dt and
+  // direction at the last check, and how far the bonds have moved from
+  // them by the last sampled step; the samples of the sampled step before
+  // it are kept too (timing crossing reads that step's ratios)
+  // weight: the c of BondChange::d (brittle_check_skip.h)
+  void track_changes(double weight)
+  {
+    tracking = 1;
+    change_weight = weight;
+  }
+  // the samples of this step become the reference
+  void set_change_reference();
+  // the largest changes on this rank at this step; false: unknown (no
+  // samples this step, or the bond list was rebuilt since the reference)
+  bool changes_now(BrittleDEM::BondChange &out) const;
+  bigint sample_step() const { return sample_steps[0]; }
+  bigint previous_sample_step() const { return sample_steps[1]; }
+  // exchange the samples of the last sampled step and of the one before
+  void swap_sample_buffers();
+  // whether the samples are taken at the multiples of every only (and outside a run's steps)
+  bool samples_only_every(int every) const { return sample_every.size() == 1 && sample_every[0] == every; }
+  BrittleDEM::ContactStiffness unit_stiffness_of(int type) const { return unit_stiffness[type]; }
   // add flags to owned atom k's copy of the state of its bond to partner
   bool flag_bond(int k, tagint partner, int flags);
   // break owned atom k's copy of its bond to partner (closest image b) with
@@ -194,6 +217,20 @@ class BondBrittle : public Bond {
   mutable std::vector<DiskBond> sample_view[4];    // sampled_bonds(k, out&): a ring of views
   mutable int sample_view_next;
   bool sample_this_step() const;
+  // skip: the samples of the sampled step before the last (swap_sample_buffers),
+  // the steps of both, and the reference each bond's changes are measured from
+  struct SampleBuffer {
+    int stride = 0;
+    std::vector<SampledBond> bonds;
+    std::vector<int> entries, count;
+  } previous_samples;
+  bigint sample_steps[2];    // of the samples, of previous_samples
+  int tracking;
+  double change_weight;
+  std::vector<double> change_reference;    // dn, dt, angle per bond-list entry
+  bigint change_reference_build;           // neighbor->ncalls it was taken at; -1: none
+  BrittleDEM::BondChange change_now;
+  bigint change_step;                      // of change_now; -1: none
   void keep_sample(int n, int i, int j, int nlocal, int type, const BondResponse &r);
   static DiskBond seen_in(const SampledBond &b, bool k_first)
   {

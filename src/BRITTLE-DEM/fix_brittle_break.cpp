@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "bond_brittle.h"
 #include "brittle_contact_law.h"
+#include "brittle_check_skip.h"
 #include "brittle_crossing.h"
 #include "brittle_disk_pairs.h"
 #include "brittle_lattice_factor.h"
@@ -21,6 +22,8 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
+#include "output.h"
 #include "update.h"
 #include "utils.h"
 
@@ -82,14 +85,14 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
        [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [timing auto|crossing|check]
-       [file FILE] [file/mode auto|new|continue]
+       [skip no|yes] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::TIP),
     timing(TIMING_UNSET), file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
-    peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), released_total(0.0), released_before(0.0),
-    break_step(-1)
+    peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), skip(0), skip_ready(false), change_weight(1.0), checks_skipped(0), ratios_step(-1), decided_step(-1),
+    released_total(0.0), released_before(0.0), break_step(-1)
 {
   if (narg < 6)
     error->all(FLERR, "Illegal fix brittle/break command: expected "
@@ -173,6 +176,12 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "auto") == 0) timing = TIMING_UNSET;
       else BrittleHost::all(error, FLERR, "Fix brittle/break: timing must be auto, crossing or check, got {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "skip") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "yes") == 0) skip = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0) skip = 0;
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: skip must be yes or no, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "file") {
       need(1);
       file = arg[iarg + 1];
@@ -199,9 +208,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix brittle/break: timing crossing needs rule all (rule worst breaks one bond per "
                       "check, however long ago the others crossed K_IC): use timing check");
 
+  // skip's bound reads the pairs of intact bonds (brittle_check_skip.h)
+  if (skip && (pairs == PairSet::ANY || pairs == PairSet::TRACK))
+    error->all(FLERR, "Fix brittle/break: skip yes needs pairs intact or tip (the bound that proves a check "
+                      "finds nothing holds for the pairs of intact bonds and the tip pairs that read them)");
   if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 6;
   restart_global = 1;
   global_freq = nevery;
   extvector = 0;
@@ -234,7 +247,9 @@ FixBrittleBreak::~FixBrittleBreak()
 
 int FixBrittleBreak::setmask()
 {
-  return END_OF_STEP;
+  // skip under timing crossing: the ratios of a skipped check before the
+  // atoms are reordered (pre_exchange)
+  return END_OF_STEP | (skip && timing == AT_CROSSING ? PRE_EXCHANGE : 0);
 }
 
 void FixBrittleBreak::init()
@@ -242,6 +257,13 @@ void FixBrittleBreak::init()
   bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
+  if (skip) {
+    // D weighs dt as the growth of type 1's pairs does (any weight is a bound)
+    const ContactStiffness unit = bond->unit_stiffness_of(1);
+    const PairConstants c = pair_constants(1.0, 1.0, bond->youngs_modulus(1), bond->poisson_ratio(1));
+    change_weight = change_weight_of(pair_growth(c, unit.kn, unit.kt));
+    bond->track_changes(change_weight);
+  }
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
   for (int t = 1; t <= atom->nbondtypes; t++) {
     const double alpha = factor_value > 0.0 ? factor_value : lattice_factor(bond->poisson_ratio(t));
@@ -323,7 +345,14 @@ void FixBrittleBreak::setup(int)
   }
   if (tips && !reference_set) set_reference();
   if (tips) tips->invalidate();
-  check(false);
+  // skip's ratios of a skipped step (timing crossing) come from the bond's
+  // samples of the step before: they must be this fix's steps
+  if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery))
+    error->all(FLERR, "Fix brittle/break: skip yes with timing crossing needs the bonds sampled at this fix's "
+                      "steps only, but another fix brittle/break checks at another interval: give them the "
+                      "same N, or use timing check");
+  skip_ready = false;    // until this check sets the bound
+  check(Pass::SETUP);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
   lattice_checked = true;
 }
@@ -453,7 +482,74 @@ void FixBrittleBreak::warn_about_lattice()
 
 void FixBrittleBreak::end_of_step()
 {
-  check(true);
+  decided_step = update->ntimestep;
+  if (skip && skip_ready) {
+    if (check_can_be_skipped()) {
+      checks_skipped++;
+      stats[2] = 0.0;
+      stats[5] = (double) checks_skipped;
+      return;
+    }
+    // the check before this one was left out: its ratios, as it would have kept them
+    if (timing == AT_CROSSING) keep_skipped_ratios(update->ntimestep - nevery, true);
+  }
+  check(Pass::CHECK);
+}
+
+// how much skip saved, told at the end of each run
+void FixBrittleBreak::post_run()
+{
+  if (skip && update->nsteps > 0 && comm->me == 0)
+    utils::logmesg(lmp, "Fix brittle/break {}: skip left out {} checks so far (each provably finding no bond at K_IC)\n",
+                   id, checks_skipped);
+}
+
+/* ----------------------------------------------------------------------
+   skip (brittle_check_skip.h): whether this step's check provably finds
+   nothing. Not at a step with output, whose thermo and dumps read the
+   ratios; not once the bond list was rebuilt since the last check.
+------------------------------------------------------------------------- */
+
+bool FixBrittleBreak::check_can_be_skipped()
+{
+  BondChange change;
+  double mine[3] = {0.0, 0.0, 0.0}, all[3];
+  if (bond->changes_now(change)) {
+    mine[0] = change.d;
+    mine[1] = change.angle;
+  } else {
+    mine[2] = 1.0;
+  }
+  if (output->next == update->ntimestep) mine[2] = 1.0;
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  if (all[2] > 0.0) return false;
+  change.d = all[0];
+  change.angle = all[1];
+  return skip_is_safe(skip_bound, change);
+}
+
+// timing crossing: the ratios of the skipped check at step (a step of this
+// run, after its setup), from the samples of that step (the previous ones,
+// or the last ones), unless a check has kept later ones
+void FixBrittleBreak::keep_skipped_ratios(bigint step, bool previous)
+{
+  if (step <= update->firststep || last_check >= step) return;
+  const bigint have = previous ? bond->previous_sample_step() : bond->sample_step();
+  if (have != step)
+    error->all(FLERR, "Fix brittle/break: skip yes lost the samples of step {} that timing crossing needs "
+                      "(samples of step {}): please report this", step, have);
+  if (previous) bond->swap_sample_buffers();
+  check(Pass::RATIOS_OF, step);
+  if (previous) bond->swap_sample_buffers();
+}
+
+// before atoms move between ranks or are sorted: a skipped check's ratios
+// while the samples still match the atoms (skip with timing crossing)
+void FixBrittleBreak::pre_exchange()
+{
+  if (!skip || !skip_ready || timing != AT_CROSSING) return;
+  const bigint step = bond->sample_step();
+  if (step < update->ntimestep && step % nevery == 0) keep_skipped_ratios(step, false);
 }
 
 /* ----------------------------------------------------------------------
@@ -463,7 +559,8 @@ void FixBrittleBreak::end_of_step()
 ------------------------------------------------------------------------- */
 
 double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, int n, bool allow_break,
-                                   std::vector<Rupture> &mine, double *now, PairCache &cache)
+                                   std::vector<Rupture> &mine, double *now, PairCache &cache,
+                                   DiskBound *bound)
 {
   const tagint *tag = atom->tag;
   double **x = atom->x;
@@ -483,6 +580,14 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
     return cache.constants;
   };
   double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
+  // skip: the stiffest of the disk's bonds, for the bound's growth
+  double kn_max = 0.0, kt_max = 0.0;
+  if (bound)
+    for (int q = 0; q < n; q++) {
+      const ContactStiffness unit = bond->unit_stiffness_of(bonds[q].type);
+      kn_max = std::max(kn_max, unit.kn * bonds[q].h);
+      kt_max = std::max(kt_max, unit.kt * bonds[q].h);
+    }
   for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
                                                                             const PairStress &p) {
     if (tips && tips->entered(k, bonds[i].partner, bonds[j].partner)) return;
@@ -490,6 +595,11 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
     constants_of(ci);    // inv_kic of this pair's bond type
     const double ratio = p.K_tt * cache.inv_kic;
     disk_max = std::max(disk_max, ratio);
+    if (bound) {
+      const double scale = cache.constants.k_factor * cache.inv_kic;
+      if (bonds[i].broken || bonds[j].broken) bound->add_tip(p, scale);
+      else bound->add_intact(p, scale, pair_growth(cache.constants, kn_max, kt_max), change_weight);
+    }
     if (now) {
       now[i] = std::max(now[i], ratio);
       now[j] = std::max(now[j], ratio);
@@ -509,8 +619,9 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
    evaluate every pair of adjacent intact bonds of every disk in the group
 ------------------------------------------------------------------------- */
 
-void FixBrittleBreak::check(bool allow_break)
+void FixBrittleBreak::check(Pass pass, bigint step)
 {
+  const bool allow_break = pass == Pass::CHECK;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
@@ -529,7 +640,12 @@ void FixBrittleBreak::check(bool allow_break)
   // restart or a data file, or a second run) leaves the last check's and the
   // run continues as if unsplit
   const bool at_crossing = timing == AT_CROSSING;
-  const bool keep = at_crossing && (allow_break ? last_check != update->ntimestep : last_check < 0);
+  const bool retro = pass == Pass::RATIOS_OF;
+  const bool keep = at_crossing && pass != Pass::READ_ONLY &&
+      (retro || (allow_break ? last_check != update->ntimestep : last_check < 0));
+  // skip: the bound this check leaves for the steps after it
+  const bool bound_now = skip && (pass == Pass::CHECK || pass == Pass::SETUP);
+  CheckBound bound;
   const bigint since = last_check >= 0 && update->ntimestep > last_check ? update->ntimestep - last_check : 0;
   const double interval = (double) std::min<bigint>(since, nevery) * update->dt;
   double now_ratio[MAX_DISK_BONDS], partners[MAX_DISK_BONDS];
@@ -545,7 +661,13 @@ void FixBrittleBreak::check(bool allow_break)
     const int nb = std::min(n, MAX_DISK_BONDS);
     if (at_crossing) std::fill(now_ratio, now_ratio + nb, -1.0);
     const size_t first_rupture = mine.size();
-    const double disk_max = check_disk(k, bonds, n, allow_break, mine, at_crossing ? now_ratio : nullptr, cache);
+    DiskBound disk_bound;
+    const double disk_max = check_disk(k, bonds, n, allow_break, mine, at_crossing ? now_ratio : nullptr, cache,
+                                       bound_now ? &disk_bound : nullptr);
+    if (bound_now) {
+      bound.budget = std::min(bound.budget, disk_bound.budget());
+      bound.margin = std::min(bound.margin, adjacency_margin(bonds, n));
+    }
     if (at_crossing) {
       // the time since each rupture's bond crossed 1, from its ratios now and at the last check
       for (size_t q = first_rupture; q < mine.size(); q++) {
@@ -585,7 +707,16 @@ void FixBrittleBreak::check(bool allow_break)
   }
   for (const Rupture &r : breaks) released_total += r.released;
   stats[4] = released_total;
-  if (keep) last_check = update->ntimestep;
+  stats[5] = (double) checks_skipped;
+  if (keep) last_check = retro ? step : update->ntimestep;
+  ratios_step = retro ? step : update->ntimestep;
+  if (bound_now) {
+    double mine_b[2] = {bound.budget, bound.margin}, all_b[2];
+    MPI_Allreduce(mine_b, all_b, 2, MPI_DOUBLE, MPI_MIN, world);
+    skip_bound = {all_b[0], all_b[1]};
+    bond->set_change_reference();
+    skip_ready = true;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -942,6 +1073,11 @@ void FixBrittleBreak::restart(char *buf)
 
 double FixBrittleBreak::compute_vector(int n)
 {
+  // skip: the largest ratio of a step whose check was left out, when it is
+  // read after that (on every rank, as LAMMPS reads fix outputs)
+  if (n == 3 && skip && decided_step == update->ntimestep && ratios_step != update->ntimestep &&
+      bond->sample_step() == update->ntimestep)
+    check(Pass::READ_ONLY);
   return stats[n];
 }
 

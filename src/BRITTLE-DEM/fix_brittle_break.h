@@ -36,6 +36,8 @@ class FixBrittleBreak : public Fix {
   void init() override;
   void setup(int) override;
   void end_of_step() override;
+  void post_run() override;
+  void pre_exchange() override;
   double compute_vector(int) override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -133,7 +135,15 @@ class FixBrittleBreak : public Fix {
   // timing crossing: each disk's bond ratios at the last check (brittle_crossing.h) and its step
   double **last_ratios;
   bigint last_check;
-  double stats[5];       // intact, broken, broken in the last check, max K_tt/K_IC, released
+  double stats[6];       // intact, broken, broken in the last check, max K_tt/K_IC, released, checks skipped
+  // keyword skip (brittle_check_skip.h): the bound of the last check, once there is one
+  int skip;
+  bool skip_ready;
+  BrittleDEM::CheckBound skip_bound;
+  double change_weight;    // the c of the bound's measure of change
+  bigint checks_skipped;
+  bigint ratios_step;      // the step the outputs' ratios are of
+  bigint decided_step;     // the last step whose check this fix made or left out
   double released_total;
   double released_before;    // released_total before the check of break_step
   bigint break_step;
@@ -144,9 +154,17 @@ class FixBrittleBreak : public Fix {
     double inv_kic = 0.0, h = -1.0, d = -1.0;
     int type = -1;
   };
-  void check(bool allow_break);
+  // what a pass over the disks does: CHECK breaks; SETUP does not; with skip,
+  // RATIOS_OF keeps the ratios of the samples of an earlier step (timing
+  // crossing), as the check left out there would have, and READ_ONLY sets
+  // only the outputs of this step (a skipped step's, when they are read)
+  enum class Pass { CHECK, SETUP, RATIOS_OF, READ_ONLY };
+  void check(Pass pass, bigint step = -1);
   double check_disk(int k, const BondBrittle::DiskBond *bonds, int n, bool allow_break,
-                    std::vector<Rupture> &mine, double *now, PairCache &cache);
+                    std::vector<Rupture> &mine, double *now, PairCache &cache,
+                    BrittleDEM::DiskBound *bound);
+  bool check_can_be_skipped();
+  void keep_skipped_ratios(bigint step, bool previous);
   void add_tip_advances(std::vector<Rupture> &mine, double &top, bool allow_break);
   void book_tip_advances(std::vector<Rupture> &breaks);
   void set_reference();
