@@ -162,6 +162,11 @@ target_link_libraries(test_pair_criterion PRIVATE brittledem GTest::gtest GTest:
 target_compile_options(test_pair_criterion PRIVATE -Wall -Wextra)
 add_test(NAME pair_criterion COMMAND test_pair_criterion)
 
+add_executable(test_check_skip test_check_skip.cpp)
+target_link_libraries(test_check_skip PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_check_skip PRIVATE -Wall -Wextra)
+add_test(NAME check_skip_bound COMMAND test_check_skip)
+
 add_executable(test_disk_pairs test_disk_pairs.cpp)
 target_link_libraries(test_disk_pairs PRIVATE brittledem GTest::gtest GTest::gtest_main)
 target_compile_options(test_disk_pairs PRIVATE -Wall -Wextra)

@@ -7,25 +7,23 @@
    pairs are those of the last check or fewer, and a tip pair (pairs tip)
    reads the mean tensor of the disk's intact pairs. With N = kn dn and
    T = kt dt (intact bonds), a pair's s_n, s_t and trace S are linear in
-   its two bonds' (dn, dt), so its principal stresses and A = S - 2 s_n
-   change by at most sums over the two bonds of a coefficient times
-   |change of dn| + c |change of dt| (|d lambda| <= |dS| + |ds_n| + |ds_t|,
-   |dA| <= |dS| + 2 |ds_n|); c is a fixed weight, any c > 0 holds. Let D
-   be the largest of |change of dn| + c |change of dt| over the intact
-   bonds since the last check. A pair's ratio is s_I scale (scale =
-   k_factor / (alpha K_IC)), s_I its principal stress within 45 degrees of
-   its bisector: the larger one unless A > 0. So a pair's ratio stays
-   below 1 while D is below its budget:
-     - (1 - upper) / G, upper its larger principal stress times scale and G
-       its growth per unit D (any branch);
-     - or, while A > 0 cannot have reached 0 (D below A / (2 a)), also
-       (1 - ratio) / G.
-   A tip pair's mean tensor changes by at most its disk's largest change of
-   an intact pair's, so it takes that growth and the larger principal
-   stress. Which pairs a disk has depends on the angles between its bonds:
-   that stays while every bond has turned by less than half the smallest
-   distance of a gap between consecutive bonds from the limits of
-   adjacency (60 degrees +- ADJACENT_TOLERANCE, and 0).
+   its two bonds' (dn, dt) (pair_derivatives()). Let D be the largest of
+   |change of dn| + w |change of dt| over the intact bonds since the last
+   check (w > 0 a fixed weight). Then a pair's principal stresses change
+   by at most G D and its A = S - 2 s_n by at most a D (pair_growth()). A
+   pair's ratio is s_I scale (scale = k_factor / (alpha K_IC)), s_I its
+   principal stress within 45 degrees of its bisector: the larger one
+   unless A > 0. So its ratio stays below 1 while D is below its budget:
+     - (1 - upper) / (G scale), upper its larger principal stress times
+       scale (whichever branch);
+     - or, while A > 0 cannot have reached 0 (D below A / a), also
+       (1 - ratio) / (G scale).
+   A tip pair's tensor changes by at most its disk's largest change of an
+   intact pair's, so it takes that growth (and |dA| <= 2 |d sigma|). Which
+   pairs a disk has depends on the angles between its bonds: that stays
+   while every bond has turned by less than half the smallest distance of
+   a gap between consecutive bonds from the limits of adjacency (60
+   degrees +- ADJACENT_TOLERANCE, and 0).
 
    No LAMMPS types; fix brittle/break gathers the numbers and bond brittle
    measures D.
@@ -60,55 +58,95 @@ struct BondChange {
   BondChange() : d(0.0), angle(0.0) {}
 };
 
-// per bond of an intact pair read with constants c, its bonds' stiffnesses
-// at most kn, kt: the coefficients of |change of dn| and |change of dt| in
-// the change of the principal stresses (l_n, l_t) and of A (a_n, a_t)
-struct PairGrowth {
-  double l_n, l_t, a_n, a_t;
+// A pair's S, s_n and s_t are linear in its bonds' (dn_i, dt_i, dn_j, dt_j)
+// (pair_stress(), with N = kn dn and T = kt dt). Its principal stresses change
+// by at most |dS/2| + |dS/2 - ds_n| + |ds_t|, and A = S - 2 s_n by |dS - 2 ds_n|;
+// each term, over the changes of a bond with |d(dn)| + w |d(dt)| <= D, by D
+// max(|its dn coefficient|, |its dt coefficient| / w), summed over the two bonds.
+struct PairDerivatives {
+  double S[4], s_n[4], s_t[4];    // by dn_i, dt_i, dn_j, dt_j
 };
 
-inline PairGrowth pair_growth(const PairConstants &c, double kn, double kt)
+inline PairDerivatives pair_derivatives(const PairConstants &c, double kn, double kt)
 {
-  const double trace_n = c.stiffness * (SQRT3 * c.inv_nn + c.inv_tt);    // dS per |d dn|
-  const double trace_t = c.stiffness * (c.inv_nn + SQRT3 * c.inv_tt);    // dS per |d dt|
-  const double sn_n = 0.5 * SQRT3 * kn * c.inv_dh, sn_t = 0.5 * kt * c.inv_dh;    // ds_n
-  const double st_n = 0.5 * kn * c.inv_dh, st_t = 0.5 * SQRT3 * kt * c.inv_dh;    // ds_t
-  return {trace_n + sn_n + st_n, trace_t + sn_t + st_t, trace_n + 2.0 * sn_n, trace_t + 2.0 * sn_t};
+  const double A_n = c.stiffness * (SQRT3 * c.inv_nn + c.inv_tt);
+  const double A_t = c.stiffness * (c.inv_nn - SQRT3 * c.inv_tt);
+  const double n = 0.5 * kn * c.inv_dh, t = 0.5 * kt * c.inv_dh;
+  return {{A_n, A_t, A_n, -A_t}, {SQRT3 * n, t, SQRT3 * n, -t}, {-n, SQRT3 * t, n, SQRT3 * t}};
 }
 
-// the weight c of the measure D that matches the growth of these constants
-inline double change_weight_of(const PairGrowth &g) { return g.l_t / g.l_n; }
+struct PairGrowth {
+  double principal;    // growth of the principal stresses per unit D
+  double a;            // of A
+};
 
-// the growth of a pair's ratio per unit D (its two bonds), of weight c
-inline double per_unit_change(double coefficient_n, double coefficient_t, double c)
+// a pair read with constants c, its bonds' stiffnesses in [kn_lo, kn_hi] and
+// [kt_lo, kt_hi] (each coefficient is linear in one stiffness: its largest
+// magnitude is at an end of the range), D of weight w
+inline PairGrowth pair_growth(const PairConstants &c, double kn_lo, double kn_hi, double kt_lo, double kt_hi,
+                              double w)
 {
-  return 2.0 * std::max(coefficient_n, coefficient_t / c);
+  const PairDerivatives lo = pair_derivatives(c, kn_lo, kt_lo), hi = pair_derivatives(c, kn_hi, kt_hi);
+  // the term a dS + b ds_n + e ds_t: its bound per unit D, both bonds
+  auto term = [&](double a, double b, double e) {
+    double sum = 0.0;
+    for (int bond = 0; bond < 2; bond++) {
+      double most[2];
+      for (int v = 0; v < 2; v++) {
+        const int q = 2 * bond + v;
+        most[v] = std::max(std::fabs(a * lo.S[q] + b * lo.s_n[q] + e * lo.s_t[q]),
+                           std::fabs(a * hi.S[q] + b * hi.s_n[q] + e * hi.s_t[q]));
+      }
+      sum += std::max(most[0], most[1] / w);
+    }
+    return sum;
+  };
+  return {term(0.5, 0.0, 0.0) + term(0.5, -1.0, 0.0) + term(0.0, 0.0, 1.0), term(1.0, -2.0, 0.0)};
+}
+
+// the weight w of the measure D that balances a pair's dn and dt terms
+// (any w > 0 gives a bound; this one for bonds of stiffness kn, kt)
+inline double change_weight_of(const PairConstants &c, double kn, double kt)
+{
+  const PairDerivatives d = pair_derivatives(c, kn, kt);
+  auto per = [&](int q) { return 0.5 * std::fabs(d.S[q]) + std::fabs(0.5 * d.S[q] - d.s_n[q]) + std::fabs(d.s_t[q]); };
+  return per(0) > 0.0 && per(1) > 0.0 ? per(1) / per(0) : 1.0;
+}
+
+// a bound on the tie of set_principal(), below which A counts as 0
+inline double tie_of(const PairStress &p)
+{
+  return 1.0e-12 * (std::fabs(p.s_I + p.s_II) + std::fabs(p.s_n) + std::fabs(p.s_t));
 }
 
 // one disk's budget (DiskBound::add_intact, add_tip, then budget())
 struct DiskBound {
   double intact;    // the smallest budget of its intact pairs
-  double tip;       // the smallest (1 - upper) / scale of its tip pairs
+  double tip;       // the smallest budget of its tip pairs, in units of 1 / growth
   double growth;    // the largest principal growth of its intact pairs per unit D
   DiskBound() : intact(1.0e300), tip(1.0e300), growth(0.0) {}
-  void add_intact(const PairStress &p, double scale, const PairGrowth &g, double c)
+  void add_intact(const PairStress &p, double scale, const PairGrowth &g)
   {
-    const double l = per_unit_change(g.l_n, g.l_t, c), G = scale * l;
+    const double l = g.principal, G = scale * l;
     const double upper = std::max(p.s_I, p.s_II) * scale, ratio = p.s_I * scale;
     const double room = 1.0 - SKIP_ROOM;
     double b = (room - upper) / G;
     if (p.A > 0.0) {
       // s_I is the smaller principal stress while A stays above the tie of set_principal()
-      const double tie = 1.0e-12 * (std::fabs(p.s_I + p.s_II) + std::fabs(p.s_n) + std::fabs(p.s_t));
-      const double flip = (p.A - tie) / per_unit_change(g.a_n, g.a_t, c);
+      const double flip = (p.A - tie_of(p)) / g.a;
       b = std::max(b, std::min(flip, (room - ratio) / G));
     }
     intact = std::min(intact, std::max(b, 0.0));
     growth = std::max(growth, l);
   }
+  // a tip pair: its tensor, and so its A, changes by at most the growth of
+  // the disk's intact pairs (|dA| <= 2 |d sigma|); in units of that growth
   void add_tip(const PairStress &p, double scale)
   {
-    tip = std::min(tip, std::max((1.0 - SKIP_ROOM - std::max(p.s_I, p.s_II) * scale) / scale, 0.0));
+    const double room = 1.0 - SKIP_ROOM;
+    double b = (room - std::max(p.s_I, p.s_II) * scale) / scale;
+    if (p.A > 0.0) b = std::max(b, std::min(0.5 * (p.A - tie_of(p)), (room - p.s_I * scale) / scale));
+    tip = std::min(tip, std::max(b, 0.0));
   }
   double budget() const { return std::min(intact, growth > 0.0 ? tip / growth : tip); }
 };

@@ -261,7 +261,7 @@ void FixBrittleBreak::init()
     // D weighs dt as the growth of type 1's pairs does (any weight is a bound)
     const ContactStiffness unit = bond->unit_stiffness_of(1);
     const PairConstants c = pair_constants(1.0, 1.0, bond->youngs_modulus(1), bond->poisson_ratio(1));
-    change_weight = change_weight_of(pair_growth(c, unit.kn, unit.kt));
+    change_weight = change_weight_of(c, unit.kn, unit.kt);
     bond->track_changes(change_weight);
   }
   // the criterion: K_tt / alpha >= K_IC, alpha of the lattice (MODEL.md 6)
@@ -580,13 +580,15 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
     return cache.constants;
   };
   double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
-  // skip: the stiffest of the disk's bonds, for the bound's growth
-  double kn_max = 0.0, kt_max = 0.0;
+  // skip: the range of the disk's bond stiffnesses, for the bound's growth
+  double kn_lo = 1e300, kn_hi = 0.0, kt_lo = 1e300, kt_hi = 0.0;
   if (bound)
     for (int q = 0; q < n; q++) {
       const ContactStiffness unit = bond->unit_stiffness_of(bonds[q].type);
-      kn_max = std::max(kn_max, unit.kn * bonds[q].h);
-      kt_max = std::max(kt_max, unit.kt * bonds[q].h);
+      kn_lo = std::min(kn_lo, unit.kn * bonds[q].h);
+      kn_hi = std::max(kn_hi, unit.kn * bonds[q].h);
+      kt_lo = std::min(kt_lo, unit.kt * bonds[q].h);
+      kt_hi = std::max(kt_hi, unit.kt * bonds[q].h);
     }
   for_each_pair_stress(bonds, n, pairs, tag_of, sample_of, constants_of, [&](int i, int j, int ci, int oi,
                                                                             const PairStress &p) {
@@ -598,7 +600,7 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
     if (bound) {
       const double scale = cache.constants.k_factor * cache.inv_kic;
       if (bonds[i].broken || bonds[j].broken) bound->add_tip(p, scale);
-      else bound->add_intact(p, scale, pair_growth(cache.constants, kn_max, kt_max), change_weight);
+      else bound->add_intact(p, scale, pair_growth(cache.constants, kn_lo, kn_hi, kt_lo, kt_hi, change_weight));
     }
     if (now) {
       now[i] = std::max(now[i], ratio);
