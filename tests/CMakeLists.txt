@@ -248,6 +248,9 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   continuation_test(data_file_continues_the_run_track data_track)
   continuation_test(data_file_continues_the_run_crossing data_crossing)
   continuation_test(restart_continues_the_run_crossing crossing)
+  # fix brittle/break skip yes: the checks it leaves out change no continuation
+  continuation_test(restart_continues_the_run_crossing_skip crossing_skip)
+  continuation_test(data_file_continues_the_run_crossing_skip data_crossing_skip)
   # pairs track in a run against the exact solver, and on 2 ranks
   add_test(NAME tip_track_in_a_run
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_tip_track_dynamic.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
@@ -406,10 +409,17 @@ if(python_found)
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
+# fix brittle/break skip yes: the same ruptures and results as checking every time
+if(python_found)
+  add_test(NAME check_skip_changes_nothing
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_skip.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(check_skip_changes_nothing PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+
 # issue 17: the speed-up changed no physics; the panels at L/d 22 against the
 # rupture records and Sigma_max of the code before it (tests/data/panel22)
 if(python_found)
-  foreach(case mt_intact mt_tip dent_tip)
+  foreach(case mt_intact mt_tip dent_tip mt_intact_skip dent_tip_skip)
     add_test(NAME panel_reference_${case}
       COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_panel_reference.py ${LMP} ${CMAKE_SOURCE_DIR} ${case})
   endforeach()

@@ -24,6 +24,10 @@ With "second_run" the split is a second run command in the same input
 (pairs intact, track and timing crossing; undamped, at a step without a
 rupture).
 
+With "crossing_skip" (or "data_crossing_skip") the same with fix
+brittle/break skip yes: the checks it leaves out must not change the
+continuation either.
+
 With "crossing" it uses timing crossing, checked every 4 steps (and
 splits at the step before a rupture too, between two checks): each disk's
 bond ratios at the
@@ -51,6 +55,8 @@ import numpy as np
 lmp, mpiexec, src = sys.argv[1], sys.argv[2], sys.argv[3]
 mode = sys.argv[4] if len(sys.argv) > 4 else ""
 
+skip = mode.endswith("_skip")
+mode = mode[: -len("_skip")] if skip else mode
 via_data = mode in ("data", "data_track", "data_crossing")
 track = mode in ("track", "data_track")
 crossing = mode in ("crossing", "data_crossing")
@@ -69,7 +75,8 @@ def run(d, ranks, *pairs):
     if ranks > 1:
         cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
     # timing crossing checks every 4 steps, so that a split between checks needs the last check's ratios
-    for k, v in pairs + ((("pairs", "track"),) if track else ()) + ((("timing", "crossing"), ("check", 4)) if crossing else ()):
+    for k, v in (pairs + ((("pairs", "track"),) if track else ()) + ((("timing", "crossing"), ("check", 4)) if crossing else ())
+                 + ((("skip", "yes"),) if skip else ())):
         cmd += ["-var", k, str(v)]
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
     if p.returncode != 0:

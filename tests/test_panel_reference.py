@@ -5,6 +5,9 @@ same K_tt and midpoints to the rupture file's 10 digits, and Sigma_max
 within 1e-12 relative.
 
     python3 tests/test_panel_reference.py LAUNCHER SOURCE_DIR [CASE ...]
+
+CASE_skip (e.g. mt_intact_skip): the same case with fix brittle/break skip
+yes, against the same records.
 """
 import os
 import re
@@ -30,13 +33,17 @@ def records(path):
 
 failed = 0
 for name in names:
+    skip = name.endswith("_skip")
+    base = name[: -len("_skip")] if skip else name
     with tempfile.TemporaryDirectory() as tmp:
         ruptures = os.path.join(tmp, "ruptures")
         # timing check: the records were made before timing crossing existed
         cmd = [lmp, "-in", "in.panel", "-log", "none", "-var", "Ld", "22", "-var", "ruptures", ruptures,
                "-var", "timing", "check"]
-        for k, v in CASES[name].items():
+        for k, v in CASES[base].items():
             cmd += ["-var", k, v]
+        if skip:
+            cmd += ["-var", "skip", "yes"]
         run = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True)
         if run.returncode != 0:
             print(f"FAIL {name}: the deck stopped\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}")
@@ -44,11 +51,11 @@ for name in names:
             continue
         m = re.findall(r"^panel: Sigma_max sqrt\(L\)/K_IC to all digits (\S+)$", run.stdout, re.M)
         got_rec = records(ruptures)
-    want = float(open(os.path.join(data, f"{name}.sigma_max")).read())
+    want = float(open(os.path.join(data, f"{base}.sigma_max")).read())
     got = float(m[-1])
     rel = abs(got / want - 1.0)
     ok_sigma = rel <= 1e-12
-    want_rec = records(os.path.join(data, f"{name}.ruptures"))
+    want_rec = records(os.path.join(data, f"{base}.ruptures"))
     ok_seq = len(got_rec) == len(want_rec)
     worst = 0.0
     for g, w in zip(got_rec, want_rec):

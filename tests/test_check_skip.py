@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""fix brittle/break skip yes changes nothing but the time (brittle_check_skip.h):
+each deck below run with skip no and skip yes must write the same rupture
+file, byte for byte, and print the same results (every line the deck
+prints about its scene), while skip leaves out checks. Timing crossing
+(the panels' and the beam's default) and timing check, pairs intact and
+tip, a lattice at pi/6 whose damage spreads, and 2 ranks.
+
+    test_check_skip.py LAUNCHER MPIEXEC SOURCE_DIR
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+lmp, mpiexec, root = os.path.abspath(sys.argv[1]), sys.argv[2], os.path.abspath(sys.argv[3])
+ex = os.path.join(root, "examples")
+CASES = [
+    # name, deck folder, deck, ranks, variables
+    ("panel MT 4/22 phi pi/6 pairs tip, timing crossing", "tension-panel", "in.panel", 1,
+     {"Ld": 22, "phi": "PI/6", "pairs": "tip"}),
+    ("panel MT 4/22 pairs intact, timing check, 2 ranks", "tension-panel", "in.panel", 2,
+     {"Ld": 22, "timing": "check"}),
+    ("panel DENT 6/22 pairs tip, timing crossing, 2 ranks", "tension-panel", "in.panel", 2,
+     {"Ld": 22, "scene": "dent", "aL": "6/22", "pairs": "tip"}),
+    ("beam, timing crossing", "beam", "in.beam", 1, {"Ld": 22}),
+    ("biaxial plate, every step, rule all", "biaxial", "in.biaxial", 1, {"Ld": 22, "every": 1, "rule": "all"}),
+]
+SCENE_LINE = re.compile(r"^(panel|beam|biaxial):.*$", re.M)
+SKIPPED = re.compile(r"skip left out (\d+) checks so far")
+
+failed = 0
+for name, folder, deck, ranks, variables in CASES:
+    out = {}
+    for skip in ("no", "yes"):
+        with tempfile.TemporaryDirectory() as tmp:
+            ruptures = os.path.join(tmp, "ruptures")
+            cmd = [lmp, "-in", deck, "-log", "none", "-var", "skip", skip, "-var", "ruptures", ruptures]
+            if ranks > 1:
+                cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+            for k, v in variables.items():
+                cmd += ["-var", k, str(v)]
+            start = time.time()
+            run = subprocess.run(cmd, cwd=os.path.join(ex, folder), capture_output=True, text=True)
+            wall = time.time() - start
+            if run.returncode != 0 or not os.path.exists(ruptures):
+                print(f"FAIL {name}, skip {skip}: the deck stopped\n{run.stdout[-3000:]}\n{run.stderr[-2000:]}")
+                failed += 1
+                break
+            skipped = [int(n) for n in SKIPPED.findall(run.stdout)]
+            lines = [m.group(0) for m in SCENE_LINE.finditer(run.stdout)]
+            out[skip] = (open(ruptures).read(), lines, max(skipped, default=0), wall)
+    if len(out) < 2:
+        continue
+    (rec_no, lines_no, _, wall_no), (rec_yes, lines_yes, skipped, wall_yes) = out["no"], out["yes"]
+    nrec = sum(1 for line in rec_no.splitlines() if not line.startswith("#"))
+    ok_rec = rec_no == rec_yes and nrec > 0
+    ok_lines = lines_no == lines_yes and len(lines_no) > 0
+    ok_skip = skipped > 0
+    print(f"{'ok  ' if ok_rec and ok_lines and ok_skip else 'FAIL'} {name}: {nrec} ruptures "
+          f"{'the same' if ok_rec else 'DIFFER'}, {len(lines_no)} result lines "
+          f"{'the same' if ok_lines else 'DIFFER'}; {skipped} checks left out; {wall_no:.1f} s -> {wall_yes:.1f} s")
+    if not ok_lines:
+        for a, b in zip(lines_no, lines_yes):
+            if a != b:
+                print(f"    skip no : {a}\n    skip yes: {b}")
+    failed += not (ok_rec and ok_lines and ok_skip)
+
+# bad values stop with a message naming them
+with tempfile.TemporaryDirectory() as tmp:
+    for args, want in ((["-var", "skip", "maybe"], "skip must be yes or no, got maybe"),
+                       (["-var", "skip", "yes", "-var", "pairs", "track"], "skip yes needs pairs intact or tip")):
+        run = subprocess.run([lmp, "-in", "in.panel", "-log", "none", "-var", "Ld", "11"] + args,
+                             cwd=os.path.join(ex, "tension-panel"), capture_output=True, text=True)
+        ok = run.returncode != 0 and want in run.stdout + run.stderr
+        print(f"{'ok  ' if ok else 'FAIL'} {' '.join(args)}: stops with '{want}'")
+        failed += not ok
+print("all passed" if not failed else f"{failed} FAILED")
+sys.exit(1 if failed else 0)
