@@ -42,8 +42,7 @@ for name in names:
                "-var", "timing", "check"]
         for k, v in CASES[base].items():
             cmd += ["-var", k, v]
-        if skip:
-            cmd += ["-var", "skip", "yes"]
+        cmd += ["-var", "skip", "yes" if skip else "no"]
         run = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True)
         if run.returncode != 0:
             print(f"FAIL {name}: the deck stopped\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}")

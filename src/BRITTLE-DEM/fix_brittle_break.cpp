@@ -536,8 +536,8 @@ void FixBrittleBreak::keep_skipped_ratios(bigint step, bool previous)
   if (step <= update->firststep || last_check >= step) return;
   const bigint have = previous ? bond->previous_sample_step() : bond->sample_step();
   if (have != step)
-    error->all(FLERR, "Fix brittle/break: skip yes lost the samples of step {} that timing crossing needs "
-                      "(samples of step {}): please report this", step, have);
+    BrittleHost::all(error, FLERR, "Fix brittle/break: skip yes lost the samples of step {} that timing crossing "
+                     "needs (samples of step {}): please report this", step, have);
   if (previous) bond->swap_sample_buffers();
   check(Pass::RATIOS_OF, step);
   if (previous) bond->swap_sample_buffers();
