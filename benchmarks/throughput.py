@@ -10,6 +10,8 @@ steps from a small thermal agitation, in these configurations:
   bond       lmp_brittle: bond brittle (damp 0.05) + fix nve/sphere, no fracture fix
   check10    the same with fix brittle/break every 10 steps
   check1     the same with fix brittle/break every step
+  skip1      the same with skip yes (nothing here nears K_IC: every check but
+             those at output steps is left out, skip's best case)
 
 each on 1 and 2 MPI ranks. The configurations alternate within one
 repeat, and the repeats follow one another, so a slow spell of the machine
@@ -47,6 +49,9 @@ CONFIGS = {
     "bond": ("brittle", {"model": "brittle"}),
     "check10": ("brittle", {"model": "brittle_check", "every": 10}),
     "check1": ("brittle", {"model": "brittle_check", "every": 1}),
+    # with fix brittle/break skip yes: this deck has nothing near K_IC, so
+    # skip leaves out nearly every check (its best case)
+    "skip1": ("brittle", {"model": "brittle_check", "every": 1, "skip": "yes"}),
 }
 # --baseline LAUNCHER: the brittle configurations again with another build
 # (e.g. the code before a change), in the same alternation
@@ -151,6 +156,10 @@ def acceptance(table, ranks):
         if f"{c}@1" in table and "time_ratio" in table[f"{c}@1"]:
             v = table[f"{c}@1"]["time_ratio"]["median"]
             out.append((f"{c}: time per step <= {limit}x harmonic", v, v <= limit))
+    if "skip1@1" in table and "time_ratio" in table["skip1@1"]:
+        v = table["skip1@1"]["time_ratio"]["median"]
+        out.append((f"skip1 (check every step, skip yes; its best case): time per step <= "
+                    f"{TARGETS['check1']}x harmonic", v, v <= TARGETS["check1"]))
     if "check1@1" in table and "granular@1" in table:
         v = table["granular@1"]["ms_per_step"]["median"] / table["check1@1"]["ms_per_step"]["median"]
         out.append((f"check1 >= {GRANULAR_MARGIN}x faster than granular", v, v >= GRANULAR_MARGIN))
