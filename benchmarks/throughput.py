@@ -166,7 +166,7 @@ def acceptance(table, ranks):
     if 2 in ranks and "check1@2" in table and "speedup" in table["check1@2"]:
         v = table["check1@2"]["speedup"]["median"]
         out.append((f"check1: 2-rank speed-up >= {SPEEDUP_TARGET}", v, v >= SPEEDUP_TARGET))
-    worst = max((table[f"{c}@1"]["memory_ratio"]["median"], c) for c in ("bond", "check10", "check1")
+    worst = max((table[f"{c}@1"]["memory_ratio"]["median"], c) for c in ("bond", "check10", "check1", "skip1")
                 if f"{c}@1" in table and "memory_ratio" in table[f"{c}@1"])
     out.append((f"peak memory <= {MEMORY_TARGET}x harmonic (worst: {worst[1]})", worst[0],
                 worst[0] <= MEMORY_TARGET))
