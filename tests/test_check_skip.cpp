@@ -1,6 +1,7 @@
 // The bound of fix brittle/break skip (brittle_check_skip.h) against the
 // criterion itself: for disks of random, non-homogeneous bond displacements
-// (some bonds broken, pairs tip), no change of the bonds' dn and dt smaller
+// (some bonds broken, pairs tip, half of them with bonds of other
+// stiffnesses), no change of the bonds' dn and dt smaller
 // than the budget brings any pair's ratio to 1, however it is directed, and
 // the bond angles may turn by half the margin without changing the pairs.
 // The budget is not vacuous: the adversarial change that reaches 1 first is
@@ -25,6 +26,7 @@ constexpr double E = 3.0e10, NU = 0.2, D = 1.0e-3, H = 1.0e-3;
 struct TBond {
   double ex, ey, angle, N, T, dn, dt;
   bool broken;
+  double stiffer;    // this bond's kn and kt over the lattice's (bonds of other types)
 };
 
 struct Disk {
@@ -41,8 +43,9 @@ void refresh(Disk &disk)
   for (TBond &b : disk.bonds) {
     b.ex = std::cos(b.angle);
     b.ey = std::sin(b.angle);
-    b.N = b.broken ? std::min(c.kn * b.dn, 0.0) : c.kn * b.dn;
-    b.T = b.broken ? 0.0 : c.kt * b.dt;
+    const double kn = b.stiffer * c.kn, kt = b.stiffer * c.kt;
+    b.N = b.broken ? std::min(kn * b.dn, 0.0) : kn * b.dn;
+    b.T = b.broken ? 0.0 : kt * b.dt;
   }
 }
 
@@ -85,7 +88,14 @@ double budget(const Disk &disk, bool upper = false)
     if (upper) p.A = std::min(p.A, 0.0);
     const double scale = k.k_factor / disk.kic;
     if (disk.bonds[i].broken || disk.bonds[j].broken) bound.add_tip(p, scale);
-    else bound.add_intact(p, scale, pair_growth(k, s.kn, s.kn, s.kt, s.kt, c));
+    else {
+      double lo = 1e300, hi = 0.0;    // the disk's range, as fix brittle/break takes it
+      for (const TBond &b : disk.bonds) {
+        lo = std::min(lo, b.stiffer);
+        hi = std::max(hi, b.stiffer);
+      }
+      bound.add_intact(p, scale, pair_growth(k, lo * s.kn, hi * s.kn, lo * s.kt, hi * s.kt, c));
+    }
   });
   return bound.budget();
 }
@@ -93,7 +103,7 @@ double budget(const Disk &disk, bool upper = false)
 // a disk of 6 bonds at lattice angle phi, random displacements about a
 // random homogeneous strain, nbroken bonds broken, K_IC set so that its
 // largest ratio is top
-Disk random_disk(std::mt19937 &rng, double phi, int nbroken, double top)
+Disk random_disk(std::mt19937 &rng, double phi, int nbroken, double top, bool mixed = false)
 {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Disk disk;
@@ -103,7 +113,8 @@ Disk random_disk(std::mt19937 &rng, double phi, int nbroken, double top)
     const double ex = std::cos(a), ey = std::sin(a);
     const double gx = exx * ex + exy * ey, gy = exy * ex + eyy * ey;
     disk.bonds.push_back({ex, ey, a, 0.0, 0.0, D * (ex * gx + ey * gy) + 3e-5 * D * u(rng),
-                          D * (-ey * gx + ex * gy) + 3e-5 * D * u(rng), false});
+                          D * (-ey * gx + ex * gy) + 3e-5 * D * u(rng), false,
+                          mixed ? std::exp(0.7 * u(rng)) : 1.0});
   }
   std::vector<int> order = {0, 1, 2, 3, 4, 5};
   std::shuffle(order.begin(), order.end(), rng);
@@ -214,7 +225,7 @@ TEST(CheckSkip, NoChangeWithinTheBudgetReachesKIC)
     for (int nbroken : {0, 1, 2})
       for (double top : {0.3, 0.9, 0.999})
         for (int r = 0; r < 20; r++) {
-          const Disk disk = random_disk(rng, phi, nbroken, top);
+          const Disk disk = random_disk(rng, phi, nbroken, top, r % 2 == 1);    // odd: bonds of other stiffness
           const double b = budget(disk), b_upper = budget(disk, true);
           ASSERT_GT(b, 0.0);
           disks++;
