@@ -6,8 +6,10 @@ out, and whether the rupture files are the same byte for byte.
 
     /usr/bin/python3 benchmarks/check_skip.py                 # L/d 22 and 44, 2 repeats: ~15 min
     /usr/bin/python3 benchmarks/check_skip.py --sizes 22 --repeats 1
+    /usr/bin/python3 benchmarks/check_skip.py --report session5   # section.md from stored results
 
-Writes benchmarks/results/check_skip/<label>.json and prints the table.
+Writes benchmarks/results/check_skip/<label>.json, prints the table, and
+writes section.md there (REPORT.md's "Skipping checks", by report.py).
 """
 import argparse
 import json
@@ -50,6 +52,29 @@ def run(launcher, folder, deck, variables, skip):
                 "ruptures": open(ruptures).read(), "command": cmd}
 
 
+def section(rows, label):
+    """REPORT.md's section from the rows of one results file."""
+    L = ["", "## Skipping checks that cannot break", "",
+         "fix brittle/break `skip yes` leaves out every check it can prove would find no bond at K_IC "
+         "(doc/fix_brittle_break.rst, `src/BRITTLE-DEM/brittle_check_skip.h`): each deck with `-var skip no` "
+         f"and `yes`, one after the other (`/usr/bin/python3 benchmarks/check_skip.py`, results `{label}.json`). "
+         "*identical*: the two rupture files are the same byte for byte.", "",
+         "| scene | L/d | steps | checks left out | loop s, skip no | skip yes | speed-up | ruptures |",
+         "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        no, yes = statistics.median(r["loop_no_s"]), statistics.median(r["loop_yes_s"])
+        L.append(f"| {r['scene']} | {r['Ld']} | {r['steps']} | {r['skipped']} ({r['skipped'] / r['steps']:.1%}) | "
+                 f"{no:.1f} | {yes:.1f} | {no / yes:.2f}x | {r['ruptures']}, "
+                 f"{'identical' if r['same_ruptures'] else 'DIFFERENT'} |")
+    return L
+
+
+def write_section(rows, label):
+    os.makedirs(RESULTS, exist_ok=True)
+    with open(os.path.join(RESULTS, "section.md"), "w") as f:
+        f.write("\n".join(section(rows, label)) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
@@ -57,7 +82,12 @@ def main():
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--scenes", nargs="+", default=list(SCENES))
     ap.add_argument("--label", default="latest")
+    ap.add_argument("--report", metavar="LABEL", help="only write section.md from results LABEL.json")
     args = ap.parse_args()
+    if args.report:
+        with open(os.path.join(RESULTS, f"{args.report}.json")) as f:
+            write_section(json.load(f)["rows"], args.report)
+        return
     rows = []
     print("| scene | L/d | steps | checks left out | loop s, skip no | skip yes | speed-up | ruptures |")
     print("|---|---|---|---|---|---|---|---|")
@@ -85,7 +115,8 @@ def main():
     path = os.path.join(RESULTS, f"{args.label}.json")
     with open(path, "w") as f:
         json.dump({"rows": rows, "sizes": args.sizes, "repeats": args.repeats}, f, indent=1)
-    print(f"wrote {path}")
+    write_section(rows, args.label)
+    print(f"wrote {path} and section.md")
 
 
 if __name__ == "__main__":
