@@ -77,5 +77,37 @@ with tempfile.TemporaryDirectory() as tmp:
         ok = run.returncode != 0 and want in run.stdout + run.stderr
         print(f"{'ok  ' if ok else 'FAIL'} {' '.join(args)}: stops with '{want}'")
         failed += not ok
+# two fixes that skip would share the bond style's one reference: refused
+TWO_FIXES = """units lj
+dimension 2
+boundary p p p
+atom_style hybrid sphere bond
+newton on off
+atom_modify map array
+lattice hex 1.1547005383792515
+region box block 0 6 0 6 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 6
+create_atoms 1 box
+set type 1 diameter 1.0
+set type 1 density/disc 1.2732
+mass 1 1.0
+pair_style zero 1.5
+pair_coeff * *
+bond_style brittle
+bond_coeff 1 1.0e4 0.142857 h 1.0
+create_bonds many all all 1 0.9 1.1
+fix integrate all nve/sphere disc
+fix b1 all brittle/break 1 kic 1.0 skip yes
+fix b2 all brittle/break 2 kic 1.0 skip yes
+run 10
+"""
+with tempfile.TemporaryDirectory() as tmp:
+    with open(os.path.join(tmp, "in.two"), "w") as f:
+        f.write(TWO_FIXES)
+    run = subprocess.run([lmp, "-in", "in.two", "-log", "none"], cwd=tmp, capture_output=True, text=True)
+    want = "skip yes in one fix brittle/break only (fix b2 skips too)"
+    ok = run.returncode != 0 and want in run.stdout + run.stderr
+    print(f"{'ok  ' if ok else 'FAIL'} two fixes with skip yes: stops with '{want}'")
+    failed += not ok
 print("all passed" if not failed else f"{failed} FAILED")
 sys.exit(1 if failed else 0)

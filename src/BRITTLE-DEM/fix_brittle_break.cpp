@@ -258,6 +258,14 @@ void FixBrittleBreak::init()
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
   if (skip) {
+    // the bond style keeps one reference of the bonds' changes: one skipping fix
+    for (int f = 0; f < modify->nfix; f++) {
+      auto *other = dynamic_cast<FixBrittleBreak *>(modify->fix[f]);
+      if (other && other != this && other->skips_checks())
+        BrittleHost::all(error, FLERR, "Fix brittle/break {}: skip yes in one fix brittle/break only (fix {} "
+                                       "skips too): the bound's reference of the bonds is the bond style's", id,
+                         other->id);
+    }
     // D weighs dt as the growth of type 1's pairs does (any weight is a bound)
     const ContactStiffness unit = bond->unit_stiffness_of(1);
     const PairConstants c = pair_constants(1.0, 1.0, bond->youngs_modulus(1), bond->poisson_ratio(1));

@@ -99,6 +99,7 @@ class FixBrittleBreak : public Fix {
   void set_last_check(bigint step) { last_check = step; }
   BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
+  bool skips_checks() const { return skip != 0; }
   // break these bonds now (the same list on every rank): flags, records,
   // counters and released energy, as a check that found them would
   void break_bonds(const std::vector<Rupture> &breaks);
