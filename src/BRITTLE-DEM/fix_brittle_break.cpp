@@ -536,12 +536,13 @@ bool FixBrittleBreak::check_can_be_skipped()
   return skip_is_safe(skip_bound, change);
 }
 
-// timing crossing: the ratios of the skipped check at step (a step of this
-// run, after its setup), from the samples of that step (the previous ones,
-// or the last ones), unless a check has kept later ones
+// timing crossing: the ratios of the skipped check at step (of this run, or
+// its first step, whose samples are the setup's: a run continued from a step
+// whose check was left out), from the samples of that step (the previous
+// ones, or the last ones), unless a check has kept later ones
 void FixBrittleBreak::keep_skipped_ratios(bigint step, bool previous)
 {
-  if (step <= update->firststep || last_check >= step) return;
+  if (step < update->firststep || last_check >= step) return;
   const bigint have = previous ? bond->previous_sample_step() : bond->sample_step();
   if (have != step)
     BrittleHost::all(error, FLERR, "Fix brittle/break: skip yes lost the samples of step {} that timing crossing "
