@@ -100,9 +100,8 @@ class BondBrittle : public Bond {
   int sampled_count(int k) const { return sample_count[k]; }
   // fix brittle/break skip (brittle_check_skip.h): each bond's dn, dt and
   // direction at the last check, and how far the bonds have moved from
-  // them by the last sampled step; the samples of the sampled step before
-  // it are kept too (timing crossing reads that step's ratios)
-  // weight: the c of BondChange::d (brittle_check_skip.h)
+  // them by the last sampled step (D, of this weight w); the samples of the
+  // sampled step before it are kept too (timing crossing reads its ratios)
   void track_changes(double weight)
   {
     tracking = 1;

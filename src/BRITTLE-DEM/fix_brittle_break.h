@@ -2,7 +2,8 @@
    BRITTLE-DEM: fix brittle/break, the stress-intensity criterion of
    adjacent contacts (MODEL.md section 3) and bond rupture. Every N steps,
    every pair of adjacent intact bonds of every disk gives K_tt; where
-   K_tt >= K_IC the more tensioned bond of the pair breaks.
+   K_tt >= K_IC the more tensioned bond of the pair breaks. With skip yes
+   a check that provably finds nothing is left out (brittle_check_skip.h).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
