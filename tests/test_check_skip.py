@@ -4,7 +4,8 @@ each deck below run with skip no and skip yes must write the same rupture
 file, byte for byte, and print the same results (every line the deck
 prints about its scene), while skip leaves out checks. Timing crossing
 (the panels' and the beam's default) and timing check, pairs intact and
-tip, a lattice at pi/6 whose damage spreads, and 2 ranks.
+tip, a lattice at pi/6 whose damage spreads, 2 ranks, and a sudden load
+whose first rupture comes at the check after a skipped one.
 
     test_check_skip.py LAUNCHER MPIEXEC SOURCE_DIR
 """
@@ -67,6 +68,55 @@ for name, folder, deck, ranks, variables in CASES:
             if a != b:
                 print(f"    skip no : {a}\n    skip yes: {b}")
     failed += not (ok_rec and ok_lines and ok_skip)
+
+# a skipped check followed at once by a rupture (tests/decks/in.skip_jump: a
+# sudden load): the check after it interpolates from the ratios of the skipped
+# step, which skip takes from that step's samples. Left out, the rupture
+# records and the final state differ (measured when this test was written)
+with tempfile.TemporaryDirectory() as tmp:
+    got = {}
+    for skip in ("no", "yes"):
+        run = subprocess.run([lmp, "-in", os.path.join(root, "tests", "decks", "in.skip_jump"), "-log", "none",
+                              "-var", "skip", skip, "-var", "out", skip], cwd=tmp, capture_output=True, text=True)
+        if run.returncode != 0:
+            print(f"FAIL jump, skip {skip}: the deck stopped\n{run.stdout[-2000:]}\n{run.stderr[-2000:]}")
+            failed += 1
+            break
+        got[skip] = (open(os.path.join(tmp, f"{skip}.ruptures")).read(), open(os.path.join(tmp, f"{skip}.final")).read(),
+                     max([int(n) for n in SKIPPED.findall(run.stdout)], default=0))
+    if len(got) == 2:
+        nrec = sum(1 for line in got["no"][0].splitlines() if not line.startswith("#"))
+        ok = got["no"][:2] == got["yes"][:2] and nrec > 0 and got["yes"][2] > 0
+        print(f"{'ok  ' if ok else 'FAIL'} sudden load, timing crossing every 4 steps: {nrec} ruptures and the final "
+              f"state {'the same' if ok else 'DIFFER (or nothing skipped)'}; {got['yes'][2]} checks left out")
+        failed += not ok
+
+# the same deck undamped, its run ended by fix halt at step 200, whose check
+# skip left out, and continued by a second run: the second run's first check
+# (step 204, 41 ruptures) needs the ratios of step 200, which only the second
+# run's setup has sampled. The same rupture sequence (steps, atoms), and the
+# positions within 1e-10 d of the single run's (a second run sorts the atoms,
+# so forces are summed in another order: 1e-12 d measured; without the
+# ratios of step 200 the runs part at step 216, by 12 d)
+def state(path):
+    with open(path) as f:
+        rows = [line.split() for line in f.readlines()[9:]]
+    return {r[0]: (float(r[1]), float(r[2])) for r in rows}
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    for name, extra in (("one", []), ("two", ["-var", "halt", "200"])):
+        subprocess.run([lmp, "-in", os.path.join(root, "tests", "decks", "in.skip_jump"), "-log", "none", "-screen",
+                        "none", "-var", "damp", "0.0", "-var", "out", name] + extra, cwd=tmp, check=True)
+    seq = [[line.split()[:3] for line in open(os.path.join(tmp, f"{n}.ruptures")) if not line.startswith("#")]
+           for n in ("one", "two")]
+    a, b = state(os.path.join(tmp, "one.final")), state(os.path.join(tmp, "two.final"))
+    dx = max(max(abs(a[k][0] - b[k][0]), abs(a[k][1] - b[k][1])) for k in a)
+    ok = seq[0] == seq[1] and len(seq[0]) > 0 and dx < 1e-10
+    print(f"{'ok  ' if ok else 'FAIL'} sudden load, a run ended by fix halt at a skipped check and continued: "
+          f"{len(seq[0])} ruptures {'in the same sequence' if seq[0] == seq[1] else 'in ANOTHER sequence'}, "
+          f"positions within {dx:.1e} d (bar 1e-10)")
+    failed += not ok
 
 # bad values stop with a message naming them
 with tempfile.TemporaryDirectory() as tmp:

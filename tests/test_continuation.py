@@ -22,7 +22,9 @@ lines (the last check's step and ratios) as restart files do.
 
 With "second_run" the split is a second run command in the same input
 (pairs intact, track and timing crossing; undamped, at a step without a
-rupture).
+rupture); with skip yes, a first run ended by fix halt at the check before
+the first rupture's, a step without output (tests/test_check_skip.py has
+the case where that step's check was left out and the next one breaks).
 
 With "crossing_skip" (or "data_crossing_skip") the same with fix
 brittle/break skip yes: the checks it leaves out must not change the
@@ -112,14 +114,20 @@ def second_run():
     or after a rupture at the split (the bond no longer acts in the next half kick) it is
     not the single run; restart and data files are (fix brittle/continue)."""
     with tempfile.TemporaryDirectory() as d:
-        for opts in ((("pairs", "intact"),), (("pairs", "track"),), (("timing", "crossing"), ("check", 4))):
+        for opts in ((("pairs", "intact"),), (("pairs", "track"),), (("timing", "crossing"), ("check", 4)),
+                     (("timing", "crossing"), ("check", 4), ("skip", "yes"))):
             opts = (("damp", 0.0),) + opts
             name = "_".join(str(v) for _, v in opts).replace(".", "")
             run(d, 1, ("out", f"one{name}"), ("every", 1000), ("final", f"one{name}_final"), *opts)
             steps = [int(l.split()[0]) for l in records(os.path.join(d, f"one{name}.ruptures"))]
             split = next((s for s in range(steps[len(steps) // 2], 1000) if s not in steps), 500) if steps else 500
-            run(d, 1, ("out", f"two{name}"), ("every", 1000), ("split", split),
-                ("final", f"two{name}_final"), *opts)
+            if "yes" in name:    # skip: the first run ended by fix halt at the check before the first rupture's
+                split = steps[0] - 4
+                run(d, 1, ("out", f"two{name}"), ("every", 1000), ("halt", split),
+                    ("final", f"two{name}_final"), *opts)
+            else:
+                run(d, 1, ("out", f"two{name}"), ("every", 1000), ("split", split),
+                    ("final", f"two{name}_final"), *opts)
             dx = np.abs(state(os.path.join(d, f"one{name}_final"))[:, 1:3] -
                         state(os.path.join(d, f"two{name}_final"))[:, 1:3]).max()
             check(dx < 1e-12 and len(steps) > 3, f"{name}: two runs split at step {split} end within {dx:.1e} d of one run "
