@@ -80,6 +80,17 @@ struct PairGrowth {
   double a;            // of A
 };
 
+// the terms a dS + b ds_n + e ds_t whose sum bounds the change of the
+// principal stresses, and the one of A
+constexpr double PRINCIPAL_TERMS[3][3] = {{0.5, 0.0, 0.0}, {0.5, -1.0, 0.0}, {0.0, 0.0, 1.0}};
+constexpr double A_TERM[3] = {1.0, -2.0, 0.0};
+
+// a term's coefficient of variable q (dn_i, dt_i, dn_j, dt_j)
+inline double term_coefficient(const PairDerivatives &d, int q, const double *t)
+{
+  return t[0] * d.S[q] + t[1] * d.s_n[q] + t[2] * d.s_t[q];
+}
+
 // a pair read with constants c, its bonds' stiffnesses in [kn_lo, kn_hi] and
 // [kt_lo, kt_hi] (each coefficient is linear in one stiffness: its largest
 // magnitude is at an end of the range), D of weight w
@@ -87,21 +98,20 @@ inline PairGrowth pair_growth(const PairConstants &c, double kn_lo, double kn_hi
                               double w)
 {
   const PairDerivatives lo = pair_derivatives(c, kn_lo, kt_lo), hi = pair_derivatives(c, kn_hi, kt_hi);
-  // the term a dS + b ds_n + e ds_t: its bound per unit D, both bonds
-  auto term = [&](double a, double b, double e) {
+  // a term's bound per unit D, both bonds
+  auto term = [&](const double *t) {
     double sum = 0.0;
     for (int bond = 0; bond < 2; bond++) {
       double most[2];
       for (int v = 0; v < 2; v++) {
         const int q = 2 * bond + v;
-        most[v] = std::max(std::fabs(a * lo.S[q] + b * lo.s_n[q] + e * lo.s_t[q]),
-                           std::fabs(a * hi.S[q] + b * hi.s_n[q] + e * hi.s_t[q]));
+        most[v] = std::max(std::fabs(term_coefficient(lo, q, t)), std::fabs(term_coefficient(hi, q, t)));
       }
       sum += std::max(most[0], most[1] / w);
     }
     return sum;
   };
-  return {term(0.5, 0.0, 0.0) + term(0.5, -1.0, 0.0) + term(0.0, 0.0, 1.0), term(1.0, -2.0, 0.0)};
+  return {term(PRINCIPAL_TERMS[0]) + term(PRINCIPAL_TERMS[1]) + term(PRINCIPAL_TERMS[2]), term(A_TERM)};
 }
 
 // the weight w of the measure D that balances a pair's dn and dt terms
@@ -109,7 +119,11 @@ inline PairGrowth pair_growth(const PairConstants &c, double kn_lo, double kn_hi
 inline double change_weight_of(const PairConstants &c, double kn, double kt)
 {
   const PairDerivatives d = pair_derivatives(c, kn, kt);
-  auto per = [&](int q) { return 0.5 * std::fabs(d.S[q]) + std::fabs(0.5 * d.S[q] - d.s_n[q]) + std::fabs(d.s_t[q]); };
+  auto per = [&](int q) {
+    double sum = 0.0;
+    for (const double *t : PRINCIPAL_TERMS) sum += std::fabs(term_coefficient(d, q, t));
+    return sum;
+  };
   return per(0) > 0.0 && per(1) > 0.0 ? per(1) / per(0) : 1.0;
 }
 

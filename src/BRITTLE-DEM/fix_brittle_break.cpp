@@ -113,6 +113,13 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     auto need = [&](int n) {
       if (iarg + n >= narg) BrittleHost::all(error, FLERR, "Fix brittle/break: keyword {} needs {} value(s)", key, n);
     };
+    // the keyword's yes (1) or no (0)
+    auto yes_no = [&]() -> int {
+      if (strcmp(arg[iarg + 1], "yes") == 0) return 1;
+      if (strcmp(arg[iarg + 1], "no") != 0)
+        BrittleHost::all(error, FLERR, "Fix brittle/break: {} must be yes or no, got {}", key, arg[iarg + 1]);
+      return 0;
+    };
     if (key == "kic") {
       need(1);
       const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -148,9 +155,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "contact") {
       need(1);
-      if (strcmp(arg[iarg + 1], "yes") == 0) contact = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0) contact = 0;
-      else BrittleHost::all(error, FLERR, "Fix brittle/break: contact must be yes or no, got {}", arg[iarg + 1]);
+      contact = yes_no();
       iarg += 2;
     } else if (key == "pairs") {
       need(1);
@@ -178,9 +183,7 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "skip") {
       need(1);
-      if (strcmp(arg[iarg + 1], "yes") == 0) skip = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0) skip = 0;
-      else BrittleHost::all(error, FLERR, "Fix brittle/break: skip must be yes or no, got {}", arg[iarg + 1]);
+      skip = yes_no();
       iarg += 2;
     } else if (key == "file") {
       need(1);
@@ -585,12 +588,16 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
       cache.type = c.type;
       cache.h = c.h;
       cache.d = d;
+      cache.version++;
     }
     return cache.constants;
   };
   double disk_max = 0.0;    // the largest ratio of the disk's pairs, kept in a register
-  // skip: the range of the disk's bond stiffnesses, for the bound's growth
+  // skip: the range of the disk's bond stiffnesses, for the bound's growth,
+  // which is computed again only when the pair constants change
   double kn_lo = 1e300, kn_hi = 0.0, kt_lo = 1e300, kt_hi = 0.0;
+  PairGrowth growth{0.0, 0.0};
+  int growth_version = -1;
   if (bound)
     for (int q = 0; q < n; q++) {
       const ContactStiffness unit = bond->unit_stiffness_of(bonds[q].type);
@@ -609,7 +616,13 @@ double FixBrittleBreak::check_disk(int k, const BondBrittle::DiskBond *bonds, in
     if (bound) {
       const double scale = cache.constants.k_factor * cache.inv_kic;
       if (bonds[i].broken || bonds[j].broken) bound->add_tip(p, scale);
-      else bound->add_intact(p, scale, pair_growth(cache.constants, kn_lo, kn_hi, kt_lo, kt_hi, change_weight));
+      else {
+        if (growth_version != cache.version) {
+          growth = pair_growth(cache.constants, kn_lo, kn_hi, kt_lo, kt_hi, change_weight);
+          growth_version = cache.version;
+        }
+        bound->add_intact(p, scale, growth);
+      }
     }
     if (now) {
       now[i] = std::max(now[i], ratio);

@@ -155,6 +155,7 @@ class FixBrittleBreak : public Fix {
     BrittleDEM::PairConstants constants{};
     double inv_kic = 0.0, h = -1.0, d = -1.0;
     int type = -1;
+    int version = 0;    // counts the recomputations (skip's growth follows them)
   };
   // what a pass over the disks does: CHECK breaks; SETUP does not; with skip,
   // RATIOS_OF keeps the ratios of the samples of an earlier step (timing
