@@ -59,21 +59,20 @@ BondBrittle *BondBrittle::of(LAMMPS *lmp)
 
 /* ---------------------------------------------------------------------- */
 
-// the bond's state and kinematics (response(), inlined here)
-inline BondBrittle::BondResponse BondBrittle::respond(int type, int i, int j, int owner, int s) const
+// the bond's state and kinematics from its disks' (response(), inlined here)
+inline BondBrittle::BondResponse BondBrittle::respond(int type, const DiskNow &di, const DiskNow &dj,
+                                                      int owner, int s) const
 {
-  double **x = atom->x;
   BondResponse b;
   b.l0 = state.l0(owner, s);
-  b.k = contact_kinematics(x[j][0] - x[i][0], x[j][1] - x[i][1], b.l0, state.a0(owner, s),
-                           state.theta(i), state.theta(j));
+  b.k = contact_kinematics(dj.x - di.x, dj.y - di.y, b.l0, state.a0(owner, s), di.theta, dj.theta);
   b.c = bond_stiffness(type, b.l0);
   const int flags = state.flags(owner, s);
   b.broken = flags & BrittleState::BROKEN;
   b.face = b.broken && (flags & BrittleState::FACE);
   if (b.face) {
-    b.f = face_kinematics(x[j][0] - x[i][0], x[j][1] - x[i][1], b.l0, state.a0(owner, s),
-                          BrittleState::face_psi(flags), state.theta(i), state.theta(j));
+    b.f = face_kinematics(dj.x - di.x, dj.y - di.y, b.l0, state.a0(owner, s),
+                          BrittleState::face_psi(flags), di.theta, dj.theta);
     b.open = b.f.g >= 0.0 || (flags & BrittleState::NO_CONTACT);
   } else {
     b.open = b.broken && (b.k.dn >= 0.0 || (flags & BrittleState::NO_CONTACT));
@@ -84,16 +83,18 @@ inline BondBrittle::BondResponse BondBrittle::respond(int type, int i, int j, in
 // the loads of one bond on its owned ends, and their energy and virial (apply_loads())
 inline void BondBrittle::load(const ContactLoads &L, int i, int j, int nlocal, double ebond)
 {
-  double **f = atom->f, **torque = atom->torque, **x = atom->x;
+  // LAMMPS's per-atom arrays are contiguous: index them flat, without the row pointers
+  double *f = atom->f[0], *torque = atom->torque[0];
+  double **x = atom->x;
   if (i < nlocal) {
-    f[i][0] += L.fx;
-    f[i][1] += L.fy;
-    torque[i][2] += L.torque;
+    f[3 * i] += L.fx;
+    f[3 * i + 1] += L.fy;
+    torque[3 * i + 2] += L.torque;
   }
   if (j < nlocal) {
-    f[j][0] -= L.fx;
-    f[j][1] -= L.fy;
-    torque[j][2] += L.torque;
+    f[3 * j] -= L.fx;
+    f[3 * j + 1] -= L.fy;
+    torque[3 * j + 2] += L.torque;
   }
   if (evflag) tally(i, j, nlocal, ebond, L.fx, L.fy, x[i][0] - x[j][0], x[i][1] - x[j][1]);
 }
@@ -103,8 +104,6 @@ void BondBrittle::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   state.bind(lmp);
 
-  double **v = atom->v;
-  double **omega = atom->omega;
   const double *rmass = atom->rmass;
   const tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
@@ -134,6 +133,8 @@ void BondBrittle::compute(int eflag, int vflag)
     slot_cache_build = neighbor->ncalls;
   }
 
+  gather_disks();
+
   // skip: how far each bond has moved since the reference (the last check)
   const bool measure = sample_now && tracking && change_reference_build == neighbor->ncalls &&
       change_reference.size() >= 3 * (size_t) nbondlist;
@@ -149,7 +150,8 @@ void BondBrittle::compute(int eflag, int vflag)
     if (tag[i] > tag[j]) std::swap(i, j);
     const int owner = bondlist[n][0];
 
-    const BondResponse b = respond(type, i, j, owner, s);
+    const DiskNow &di = disks_now[i], &dj = disks_now[j];
+    const BondResponse b = respond(type, di, dj, owner, s);
     if (sample_now) keep_sample(n, i, j, nlocal, type, b);
     if (measure) {
       const double *r = &change_reference[3 * (size_t) n];
@@ -175,7 +177,7 @@ void BondBrittle::compute(int eflag, int vflag)
 
     ContactRates r{0.0, 0.0};
     if (damping[type] > 0.0) {
-      r = contact_rates(k, l0, v[j][0] - v[i][0], v[j][1] - v[i][1], omega[i][2], omega[j][2]);
+      r = contact_rates(k, l0, dj.vx - di.vx, dj.vy - di.vy, di.w, dj.w);
       // 2 Z sqrt(m* k) in each direction: sqrt(kt) = sqrt(kn) sqrt(kt/kn);
       // the same masses and kn give the same damper (a lattice of equal disks)
       DamperMemo &m = damper_memo;
@@ -269,7 +271,22 @@ void BondBrittle::refresh_damper_power()
 
 BondBrittle::BondResponse BondBrittle::response(int type, int i, int j, int owner, int s) const
 {
-  return respond(type, i, j, owner, s);
+  return respond(type, disk_now(i), disk_now(j), owner, s);
+}
+
+BondBrittle::DiskNow BondBrittle::disk_now(int q) const
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  return {x[q][0], x[q][1], v[q][0], v[q][1], omega[q][2], state.theta(q)};
+}
+
+// one copy per owned and ghost disk of what its bonds read: one cache line
+// a disk instead of one in each of five arrays and its state row
+void BondBrittle::gather_disks()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (disks_now.size() < (size_t) nall) disks_now.resize(atom->nmax);
+  for (int q = 0; q < nall; q++) disks_now[q] = disk_now(q);
 }
 
 /* ----------------------------------------------------------------------

@@ -258,8 +258,15 @@ class BondBrittle : public Bond {
     double mi, mj, kn, cn;
   } damper_memo;
 
+  // what a bond reads of each of its disks: position, velocity, spin, rotation
+  struct DiskNow {
+    double x, y, vx, vy, w, theta;
+  };
+  DiskNow disk_now(int q) const;
+  std::vector<DiskNow> disks_now;    // compute()'s copy, per owned and ghost disk
+  void gather_disks();
   // response() and apply_loads(), inlined into compute() (defined in bond_brittle.cpp only)
-  inline BondResponse respond(int type, int i, int j, int owner, int s) const;
+  inline BondResponse respond(int type, const DiskNow &di, const DiskNow &dj, int owner, int s) const;
   inline void load(const BrittleDEM::ContactLoads &L, int i, int j, int nlocal, double ebond);
   void allocate();
   int state_slot(int i, int j);
