@@ -150,7 +150,7 @@ void BondBrittle::compute(int eflag, int vflag)
     if (tag[i] > tag[j]) std::swap(i, j);
     const int owner = bondlist[n][0];
 
-    const DiskNow &di = disks_now[i], &dj = disks_now[j];
+    const DiskNow &di = gathered(i, nlocal), &dj = gathered(j, nlocal);
     const BondResponse b = respond(type, di, dj, owner, s);
     if (sample_now) keep_sample(n, i, j, nlocal, type, b);
     if (measure) {
@@ -280,13 +280,23 @@ BondBrittle::DiskNow BondBrittle::disk_now(int q) const
   return {x[q][0], x[q][1], v[q][0], v[q][1], omega[q][2], state.theta(q)};
 }
 
-// one copy per owned and ghost disk of what its bonds read: one cache line
-// a disk instead of one in each of five arrays and its state row
+// one copy per disk of what its bonds read: one cache line a disk instead
+// of one in each of five arrays and its state row. Every owned disk now; a
+// ghost when a bond first reads it (gathered()), since only those within a
+// bond of the sub-domain are read (a wide ghost cutoff, e.g. pairs track's,
+// brings many more)
 void BondBrittle::gather_disks()
 {
-  const int nall = atom->nlocal + atom->nghost;
-  if (disks_now.size() < (size_t) nall) disks_now.resize(atom->nmax);
-  for (int q = 0; q < nall; q++) disks_now[q] = disk_now(q);
+  const int nlocal = atom->nlocal;
+  if (disks_now.size() < (size_t) atom->nmax) {
+    disks_now.resize(atom->nmax);
+    ghost_gathered.resize(atom->nmax, 0);
+  }
+  for (int q = 0; q < nlocal; q++) disks_now[q] = disk_now(q);
+  if (++gather_epoch == 0) {    // wrapped: no ghost may look gathered
+    std::fill(ghost_gathered.begin(), ghost_gathered.end(), 0u);
+    gather_epoch = 1;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -263,8 +263,18 @@ class BondBrittle : public Bond {
     double x, y, vx, vy, w, theta;
   };
   DiskNow disk_now(int q) const;
-  std::vector<DiskNow> disks_now;    // compute()'s copy, per owned and ghost disk
+  std::vector<DiskNow> disks_now;            // compute()'s copy, per owned and ghost disk
+  std::vector<unsigned> ghost_gathered;      // the gather_epoch a ghost's copy was made at
+  unsigned gather_epoch = 0;
   void gather_disks();
+  const DiskNow &gathered(int q, int nlocal)
+  {
+    if (q >= nlocal && ghost_gathered[q] != gather_epoch) {
+      disks_now[q] = disk_now(q);
+      ghost_gathered[q] = gather_epoch;
+    }
+    return disks_now[q];
+  }
   // response() and apply_loads(), inlined into compute() (defined in bond_brittle.cpp only)
   inline BondResponse respond(int type, const DiskNow &di, const DiskNow &dj, int owner, int s) const;
   inline void load(const BrittleDEM::ContactLoads &L, int i, int j, int nlocal, double ebond);
