@@ -142,7 +142,8 @@ def write_section(rows):
          "pairs track). The biaxial plate's kink is the direction of the mean vector from a tip to the rupture "
          "midpoints within 0.05 L, against the MTS kink of pure mode II, -70.5 deg (issue 14's bar: +/-5 deg "
          "at L/d 88). The interaction integral confirms pure shear at the pre-crack's tips: K_I/K_II = -0.009 "
-         "and -0.015 at L/d 88, phi = 0. A rule can do no better for a straight kink than to break the bonds that the "
+         "and -0.015 at L/d 88, phi = 0 (read once from pairs track's tip evaluation by a temporary print, "
+         "not by this script). A rule can do no better for a straight kink than to break the bonds that the "
          "exact MTS line from the tip crosses. This section draws that line on the deck's own lattice, from "
          "its own tips, and measures the crossed bonds as the deck measures ruptures. The first number of each "
          "cell is this perfect path's kink, the second (in brackets) pairs track's; both tips, right / left.",
