@@ -60,26 +60,9 @@ def run_deck(launcher, Ld, phi, tmp):
     subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "biaxial"), check=True, capture_output=True, env=env)
     with open(files["result"]) as f:
         result = json.loads(f.read().strip().splitlines()[-1])
-    xy = {}
-    with open(files["lattice"]) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    for l in lines[start:]:
-        w = l.split()
-        xy[int(w[0])] = (float(w[1]), float(w[2]))
-    ids = sorted(xy)
-    return result, np.array([xy[i] for i in ids])
-
-
-def segments_cross(p, q, a, b):
-    """Whether segment p-q crosses each segment a[k]-b[k] (proper crossings)."""
-    def orient(u, v, w):
-        return (v[..., 0] - u[..., 0]) * (w[..., 1] - u[..., 1]) - (v[..., 1] - u[..., 1]) * (w[..., 0] - u[..., 0])
-    d1 = orient(a, b, p[None, :])
-    d2 = orient(a, b, q[None, :])
-    d3 = orient(p[None, :], q[None, :], a)
-    d4 = orient(p[None, :], q[None, :], b)
-    return (d1 * d2 < 0.0) & (d3 * d4 < 0.0)
+    atoms = crack_path.read_atoms(files["lattice"])
+    order = np.argsort(atoms["id"])
+    return result, np.column_stack([atoms["x"][order], atoms["y"][order]])
 
 
 def perfect_path_kinks(result, pos):
@@ -89,7 +72,7 @@ def perfect_path_kinks(result, pos):
     a, b = pos[pairs[:, 0]], pos[pairs[:, 1]]
     tip1 = np.array([result["x1"], result["y1"]])
     tip2 = np.array([result["x2"], result["y2"]])
-    precrack = segments_cross(tip1, tip2, a, b)
+    precrack = crack_path._crosses(a, b, tip1, tip2)
     radius = 0.05 * L
     out = []
     # the deck's order: kink1 at (x2, y2), whose crack axis points along +(90 - alpha)
@@ -97,7 +80,7 @@ def perfect_path_kinks(result, pos):
     for tip, axis in ((tip2, axis_deg), (tip1, axis_deg + 180.0)):
         direction = math.radians(axis + MTS_KINK)
         end = tip + (radius + 2.0) * np.array([math.cos(direction), math.sin(direction)])
-        crossed = segments_cross(tip, end, a, b) & ~precrack
+        crossed = crack_path._crosses(a, b, tip, end) & ~precrack
         mid = 0.5 * (a[crossed] + b[crossed])
         k, n = crack_path.kink(mid, tip, axis, radius)
         out.append((k, n))
