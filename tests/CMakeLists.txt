@@ -443,6 +443,13 @@ if(python_found AND MPIEXEC_EXECUTABLE)
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_data_state.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   set_tests_properties(data_file_state_round_trip PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
+# a pre-crack's tip lines (brittle/crack, for pairs track): the exact ends,
+# through restart and data files on 1 and 2 ranks, and the first advance from them
+if(python_found AND MPIEXEC_EXECUTABLE)
+  add_test(NAME precrack_tips
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_precrack_tips.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(precrack_tips PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
 # read_data without the fix keyword stops at the section's header line, which names the command
 add_test(NAME data_file_needs_fix_keyword
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data

@@ -14,7 +14,10 @@ differ by 1 ulp); the velocities' difference is printed.
 
 With "track" the deck's fix brittle/break uses pairs track (crack tips by
 the interaction integral, brittle_tip_track.h): its reference positions
-and tip lines must come back from the restart file, damped only.
+and tip lines must come back from the restart file, damped only. A tip's
+K reads displacements of 1e-3 d, so the continued run's 1e-14 d in
+positions move it by about 1e-11: the records must have the same steps
+and atoms, and K within one unit of the last of their 10 printed digits.
 
 With "data_track" (or "data_crossing") pairs track (timing crossing) is
 split by a data file, which must carry the reference positions and tip
@@ -198,11 +201,12 @@ with tempfile.TemporaryDirectory() as d:
                         print(f"         (rupture records digit for digit: {same})")
                         check(sequence(got_records) == sequence(want_records) and len(want_records) > 0,
                               f"   ... the {len(want_records)} ruptures after step {split} are the unsplit run's (steps, atoms)")
-                    elif track and (ranks, readers) != (1, 1) and not same:
+                    elif track and not same:
                         # a tip's K reads u = x - X (x about 10 d, u about 1e-3 d), so the
                         # continued run's 1e-14 d in positions (forces summed in another
-                        # order) are 1e-11 of K: the 10 printed digits may round apart
-                        # apart: in units of the last of the 10 printed digits
+                        # order, on 1 rank too) are 1e-11 of K (measured: 3e-12 on 1
+                        # rank, 1.0084976434796 against 1.0084976435117), so the 10
+                        # printed digits may round apart: in units of the last of them
                         worst = max((units(a, b) for a, b in zip(got_records, want_records)), default=0.0)
                         check(sequence(got_records) == sequence(want_records) and len(want_records) > 0
                               and worst < 1.01,

@@ -322,7 +322,7 @@ def test_beam_tips(launcher, src):
                           ("kinktool", "no"), ("dump", "no"), screen=True)
                 m = pat.search(out)
                 ok = m is not None and abs(float(m.group(1)) - 0.3 * L) < 1e-9 and \
-                    abs(float(m.group(3)) - 0.5 * L) < 1e-9 and int(out.split("brittle/crack: ")[1].split()[0]) > 0
+                    abs(float(m.group(3)) - 0.5 * L) < 1e-9 and int(out.split(" bonds cut by")[0].split()[-1]) > 0
                 check(ok, f"L/d {L} phi {phi}: crack {m.groups() if m else None}, want x_c {0.3 * L:g} y_tip {0.5 * L:g}")
         # bad values stop the deck with its own message, naming the variable
         for name, bad in (("ramp", 0), ("transits", -1), ("visc", -0.1), ("lean", "up"),

@@ -20,6 +20,7 @@ BondStyle(brittle,BondBrittle);
 #include "brittle_face_contact.h"
 #include "brittle_state.h"
 #include "brittle_check_skip.h"
+#include "brittle_tip_lines.h"
 
 #include <vector>
 
@@ -119,6 +120,11 @@ class BondBrittle : public Bond {
   // whether the samples are taken at the multiples of every only (and outside a run's steps)
   bool samples_only_every(int every) const { return sample_every.size() == 1 && sample_every[0] == every; }
   BrittleDEM::ContactStiffness unit_stiffness_of(int type) const { return unit_stiffness[type]; }
+  // the ideal lines of the pre-cracks' tips (brittle/crack), by cut bond,
+  // the same on every rank: pairs track starts its tips from them; restart
+  // and data files keep them (fix_brittle_state.h)
+  BrittleTipLines &precrack_tips() { return precrack; }
+  const BrittleTipLines &precrack_tips() const { return precrack; }
   // add flags to owned atom k's copy of the state of its bond to partner
   bool flag_bond(int k, tagint partner, int flags);
   // break owned atom k's copy of its bond to partner (closest image b) with
@@ -185,6 +191,7 @@ class BondBrittle : public Bond {
   int nslots;                  // state slots per atom asked for
   int any_damping;
   double max_length;           // longest reference length, for comm estimates
+  BrittleTipLines precrack;    // the pre-cracks' tip lines
   double guard;                // safety fraction of the critical step; 0: no warning
   int overstep_error;          // 1: a step above the critical one stops the run (critical error)
   static constexpr int RESTART_FORMAT = -3;    // of write_restart_settings; the first had none

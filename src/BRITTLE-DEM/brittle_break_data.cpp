@@ -49,8 +49,9 @@ bool starts_with(const char *line, const char *word)
 
 }    // namespace
 
-void BrittleBreakData::capture(Modify *modify)
+void BrittleBreakData::capture(Modify *modify, const BrittleTipLines &precrack)
 {
+  pretips = precrack.packed();
   source = nullptr;
   for (int f = 0; f < modify->nfix && !source; f++) {
     auto *b = dynamic_cast<FixBrittleBreak *>(modify->fix[f]);
@@ -64,7 +65,8 @@ void BrittleBreakData::capture(Modify *modify)
 
 bigint BrittleBreakData::extra_lines(bigint natoms) const
 {
-  return (track ? 1 + (bigint) lines.size() / 6 : 0) + (crossing ? 1 : 0) + natoms * rows_per_atom();
+  return (track ? 1 + (bigint) lines.size() / 6 : 0) + (crossing ? 1 : 0) +
+      (pretips.empty() ? 0 : 1 + (bigint) pretips.size() / 6) + natoms * rows_per_atom();
 }
 
 int BrittleBreakData::rows_per_atom() const
@@ -104,6 +106,12 @@ void BrittleBreakData::write_global(FILE *fp) const
                  lines[q + 2], lines[q + 3], lines[q + 4], lines[q + 5]);
   }
   if (crossing) fmt::print(fp, "crossing {}\n", last_check);
+  if (!pretips.empty()) {
+    fmt::print(fp, "pretips {}\n", pretips.size() / 6);
+    for (size_t q = 0; q < pretips.size(); q += 6)
+      fmt::print(fp, "pretip {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", (tagint) pretips[q], (tagint) pretips[q + 1],
+                 pretips[q + 2], pretips[q + 3], pretips[q + 4], pretips[q + 5]);
+  }
 }
 
 void BrittleBreakData::write_row(FILE *fp, tagint id, int kind, const double *v)
@@ -122,7 +130,9 @@ void BrittleBreakData::reset()
   file_track = file_crossing = false;
   file_lines = 0;
   file_last_check = -1;
+  file_pretips = -1;
   read_lines.clear();
+  read_pretips.clear();
   reference.clear();
   ratios.clear();
 }
@@ -147,6 +157,25 @@ bool BrittleBreakData::read_global(const char *line, Error *error, const char *s
                         "l1 l2 l3' after a 'track N' line (N of them)",
                  utils::trim(line), section);
     read_lines.insert(read_lines.end(), v, v + 6);
+    return true;
+  }
+  if (starts_with(line, "pretips")) {
+    double n = -1.0;
+    if (!numbers_after(line, &n, 1) || n < 0.0 || n != (double) (bigint) n)
+      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'pretips N'",
+                 utils::trim(line), section);
+    file_pretips = (bigint) n;
+    read_pretips.clear();
+    return true;
+  }
+  if (starts_with(line, "pretip")) {
+    double v[6];
+    if (file_pretips < 0 || !numbers_after(line, v, 6) || v[0] < 1.0 || v[1] < 1.0 ||
+        (bigint) read_pretips.size() / 6 >= file_pretips)
+      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'pretip A B l0 "
+                        "l1 l2 l3' after a 'pretips N' line (N of them)",
+                 utils::trim(line), section);
+    read_pretips.insert(read_pretips.end(), v, v + 6);
     return true;
   }
   if (starts_with(line, "crossing")) {
@@ -185,7 +214,7 @@ int BrittleBreakData::rows_per_atom_read() const
 
 bigint BrittleBreakData::global_lines_read() const
 {
-  return (file_track ? 1 + file_lines : 0) + (file_crossing ? 1 : 0);
+  return (file_track ? 1 + file_lines : 0) + (file_crossing ? 1 : 0) + (file_pretips >= 0 ? 1 + file_pretips : 0);
 }
 
 std::string BrittleBreakData::row_forms() const
@@ -218,4 +247,9 @@ void BrittleBreakData::hand_over(FixBrittleBreak *to, LAMMPS *lmp)
                         "setup as the lattice at rest; timing crossing has no last ratios)\n", all);
   }
   reset();
+}
+
+void BrittleBreakData::hand_over_precrack(BrittleTipLines &to) const
+{
+  if (file_pretips >= 0) to.unpack(read_pretips.data(), (int) (read_pretips.size() / 6));
 }

@@ -8,12 +8,16 @@
    and "atom-ID -3 ...", four (partner-ID, ratio) pairs each, the ratios of
    its bonds at that check. Written after the forces line and with each
    atom's angle line; read back into the fix at the setup of its first run.
+   The pre-cracks' tip lines of bond style brittle (brittle_tip_lines.h),
+   with or without the fix: "pretips N", N lines "pretip A B l0 l1 l2 l3",
+   read back into the bond style when the section is complete.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_BRITTLE_BREAK_DATA_H
 #define LMP_BRITTLE_BREAK_DATA_H
 
 #include "brittle_crossing.h"
+#include "brittle_tip_lines.h"
 #include "lmptype.h"
 
 #include <array>
@@ -30,8 +34,9 @@ class BrittleBreakData {
  public:
   static constexpr int VALUES = 8;    // values of a row after atom-ID and its kind
 
-  // writing: take the state of the fix brittle/break that has one (every rank)
-  void capture(class Modify *modify);
+  // writing: take the state of the fix brittle/break that has one, and the
+  // pre-cracks' tip lines (every rank)
+  void capture(class Modify *modify, const BrittleTipLines &precrack);
   bigint extra_lines(bigint natoms) const;    // the lines it adds to the section
   int rows_per_atom() const;
   // atom i's rows: buf[r][1] its kind (< 0, as ubuf), then VALUES values; returns the count
@@ -52,16 +57,18 @@ class BrittleBreakData {
   std::string row_forms() const;    // for error messages
   // (every rank) to the fix, once, if every owned atom has its rows
   void hand_over(FixBrittleBreak *to, class LAMMPS *lmp);
+  // (every rank) the pre-cracks' tip lines read, if the file has them
+  void hand_over_precrack(BrittleTipLines &to) const;
 
  private:
   FixBrittleBreak *source = nullptr;
   bool track = false, crossing = false;
-  std::vector<double> lines;
+  std::vector<double> lines, pretips;
   bigint last_check = -1;
   // read
   bool file_track = false, file_crossing = false;
-  bigint file_lines = 0, file_last_check = -1;
-  std::vector<double> read_lines;
+  bigint file_lines = 0, file_last_check = -1, file_pretips = -1;
+  std::vector<double> read_lines, read_pretips;
   std::unordered_map<tagint, std::array<double, 2>> reference;
   std::unordered_map<tagint, std::array<double, BrittleDEM::CROSSING_COLUMNS>> ratios;
 };

@@ -5,10 +5,10 @@
    A crack runs through lattice triangles, entering and leaving each one
    across a broken edge. A triangle with exactly one broken edge is a tip:
    the crack has entered it and not left. Each tip carries the crack's
-   ideal line, a point on it and its direction: stored when the rule broke
-   the entry edge, else fitted to the centroids of the triangles the crack
-   crossed before (a pre-crack). The crack advances through one of the
-   tip's two other edges: the one that keeps the lattice path nearest the
+   ideal line, a point on it and its direction: stored for the entry edge
+   (an advance's, or a pre-crack's end: brittle_tip_lines.h), else fitted
+   to the centroids of the triangles the crack crossed before. The crack
+   advances through one of the tip's two other edges: the one that keeps the lattice path nearest the
    ideal line continued along the kinked direction (error diffusion), so
    that the path follows the line at any lattice angle. No LAMMPS types.
 ------------------------------------------------------------------------- */

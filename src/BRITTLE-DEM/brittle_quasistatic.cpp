@@ -44,7 +44,7 @@ namespace {
 const double FREE = std::numeric_limits<double>::quiet_NaN();
 constexpr double UNLOADED = 1e-8;       // |dn|, |dt| of an unloaded bond, in units of l0
 constexpr double SEPARATED = 1e-10;     // the measured load at unit load against its first value
-constexpr int PACK = 9;                 // doubles per rupture in a broadcast
+constexpr int PACK = 14;                // doubles per rupture in a broadcast
 constexpr int HEAD = 10;                // doubles per atom before its bonds, in the gather
 
 double numeric_or_null(const char *file, int line, const char *text, LAMMPS *lmp)
@@ -389,9 +389,11 @@ std::unique_ptr<BrittleStaticLattice> BrittleQuasistatic::gather()
   StaticSystem::Options options;
   options.max_columns = max_columns;
   try {
-    return std::unique_ptr<BrittleStaticLattice>(
+    std::unique_ptr<BrittleStaticLattice> lattice(
         new BrittleStaticLattice(std::move(disks), std::move(links), std::move(imposed), bond, fix,
                                  options));
+    lattice->keep_tip_lines(fix->tip_lines());
+    return lattice;
   } catch (const StaticSingular &e) {
     BrittleHost::one(error, FLERR, 
                "Brittle/quasistatic: {} near atom {}: a part of the lattice can move without "
@@ -484,6 +486,10 @@ BrittleQuasistatic::Status BrittleQuasistatic::next_event(BrittleStaticLattice &
                   {(double) da.tag, (double) db.tag, K / fix->toughness(l.type), K, xm, ym,
                    (double) lattice.disks()[c.disk].tag, (double) lattice.disks()[c.other].tag,
                    lambda * lambda * lattice.released_unit(c.bond)});
+    // a tip's advance: its ideal line, for the fix to keep
+    BrittleTipLines::Line line{0.0, 0.0, 0.0, 0.0};
+    const bool tip = lattice.advance_line(c.bond, line);
+    packed.insert(packed.end(), {tip ? 1.0 : 0.0, line[0], line[1], line[2], line[3]});
     reached |= stop_reach[2] > 0.0 &&
         std::hypot(0.5 * (da.x + db.x) - stop_reach[0], 0.5 * (da.y + db.y) - stop_reach[1]) >
             stop_reach[2];
@@ -632,6 +638,8 @@ void BrittleQuasistatic::command(int narg, char **arg)
     t.events++;
     update->ntimestep++;
     fix->break_bonds(breaks);
+    for (int q = 0; q < npacked; q += PACK)
+      if (packed[q + 9] != 0.0) fix->keep_tip_line((tagint) packed[q], (tagint) packed[q + 1], &packed[q + 10]);
     frame_due = dump_every > 0 && (t.events % dump_every == 0 || status == LAST);
     if (comm->me == 0 && print_every > 0 && (t.events % print_every == 0 || t.events == 1))
       utils::logmesg(lmp,

@@ -99,6 +99,28 @@ void BrittleStaticLattice::break_bond(int b)
   sys->break_bond(b, fix->keeps_contact());
 }
 
+void BrittleStaticLattice::keep_tip_lines(const BrittleTipLines &lines)
+{
+  if (!tracker || lines.empty()) return;
+  for (size_t b = 0; b < link.size(); b++) {
+    const Link &l = link[b];
+    const BrittleTipLines::Line *v = lines.find(disk[l.a].tag, disk[l.b].tag);
+    if (!v) continue;
+    const double mx = 0.5 * (disk[l.a].x + disk[l.b].x), my = 0.5 * (disk[l.a].y + disk[l.b].y);
+    tracker->store((int) b, {mx + (*v)[0], my + (*v)[1], (*v)[2], (*v)[3]});
+  }
+}
+
+bool BrittleStaticLattice::advance_line(int b, BrittleTipLines::Line &line) const
+{
+  const auto a = advancing.find(b);
+  if (a == advancing.end()) return false;
+  const Link &l = link[b];
+  const double mx = 0.5 * (disk[l.a].x + disk[l.b].x), my = 0.5 * (disk[l.a].y + disk[l.b].y);
+  line = {a->second.px - mx, a->second.py - my, a->second.tx, a->second.ty};
+  return true;
+}
+
 double BrittleStaticLattice::released_unit(int b) const
 {
   const double kn = sys->normal_stiffness(b), kt = sys->tangential_stiffness(b);

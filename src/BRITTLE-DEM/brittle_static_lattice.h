@@ -14,6 +14,7 @@
 #include "brittle_contact_law.h"
 #include "brittle_crack_tracker.h"
 #include "brittle_static_system.h"
+#include "brittle_tip_lines.h"
 #include "lmptype.h"
 
 #include <map>
@@ -62,6 +63,11 @@ class BrittleStaticLattice {
   // per disk, the largest K_tt / (alpha K_IC) of its pairs at unit load, at the last solve
   const std::vector<double> &ratios() const { return ratio_unit; }
   void break_bond(int b);    // with a contact if the fix keeps contacts
+  // pairs track: the ideal lines the tips start from, by the bonds' atom IDs
+  void keep_tip_lines(const BrittleTipLines &lines);
+  // pairs track: the ideal line (as BrittleTipLines keeps it) of the tip
+  // advance that breaks bond b, found by the last next_ruptures; false if none
+  bool advance_line(int b, BrittleTipLines::Line &line) const;
 
   const std::vector<double> &u() const { return displacement; }
   const std::vector<Disk> &disks() const { return disk; }

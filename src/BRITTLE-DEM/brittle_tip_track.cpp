@@ -137,7 +137,7 @@ void BrittleTipTrack::build()
     link_of.insert({std::make_pair(std::min(ta, tb), std::max(ta, tb)), b});
   }
   tracker.reset(new CrackTracker(xy, ends));
-  for (const auto &l : lines) {
+  for (const auto &l : lines.all()) {
     const auto range = link_of.equal_range(l.first);
     for (auto it = range.first; it != range.second; ++it) store_line(it->second);
   }
@@ -238,38 +238,31 @@ void BrittleTipTrack::store_line(int link)
 {
   const Link &l = links[link];
   const tagint ta = atom->tag[l.i], tb = atom->tag[l.j];
-  const auto found = lines.find(std::make_pair(std::min(ta, tb), std::max(ta, tb)));
-  if (found == lines.end()) return;
-  const std::array<double, 4> &v = found->second;
+  const BrittleTipLines::Line *found = lines.find(ta, tb);
+  if (!found) return;
+  const BrittleTipLines::Line &v = *found;
   const double mx = 0.5 * (ref[2 * l.i] + ref[2 * l.j]), my = 0.5 * (ref[2 * l.i + 1] + ref[2 * l.j + 1]);
   tracker->store(link, {mx + v[0], my + v[1], v[2], v[3]});
 }
 
 void BrittleTipTrack::keep_line(tagint a, tagint b, const double line[4])
 {
-  const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-  lines[key] = {line[0], line[1], line[2], line[3]};
+  lines.keep(a, b, {line[0], line[1], line[2], line[3]});
   if (!tracker) return;
   cache.clear();
-  const auto range = link_of.equal_range(key);
+  const auto range = link_of.equal_range(BrittleTipLines::key(a, b));
   for (auto it = range.first; it != range.second; ++it) store_line(it->second);
 }
 
-std::vector<double> BrittleTipTrack::kept_lines() const
+void BrittleTipTrack::add_missing_lines(const BrittleTipLines &from)
 {
-  std::vector<double> v;
-  for (const auto &l : lines) {
-    v.push_back((double) l.first.first);
-    v.push_back((double) l.first.second);
-    v.insert(v.end(), l.second.begin(), l.second.end());
-  }
-  return v;
+  const int before = lines.size();
+  lines.add_missing(from);
+  if (lines.size() != before) tracker.reset();    // the next prepare stores them
 }
 
 void BrittleTipTrack::restore_lines(const double *v, int nlines)
 {
-  lines.clear();
-  for (int q = 0; q < nlines; q++, v += 6)
-    lines[std::make_pair((tagint) v[0], (tagint) v[1])] = {v[2], v[3], v[4], v[5]};
+  lines.unpack(v, nlines);
   tracker.reset();
 }

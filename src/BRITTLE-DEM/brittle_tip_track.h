@@ -21,7 +21,9 @@
      triangle such a tip reads: its integral's domain, and the 64
      triangles a pre-crack's line is fitted to. So the tips' K and
      advances do not depend on the number of ranks.
-   - Ideal lines: the line of each advance is kept for the bond it broke,
+   - Ideal lines: a pre-crack's tips start from the lines brittle/crack
+     kept (bond style brittle's, added at every setup where missing);
+     the line of each advance is kept for the bond it broke,
      by the bond's atom IDs, the same on every rank (the ruptures are);
      its point relative to the bond's midpoint, so that it holds for any
      periodic image. They go into the fix's restart data.
@@ -31,6 +33,7 @@
 #define LMP_BRITTLE_TIP_TRACK_H
 
 #include "brittle_crack_tracker.h"
+#include "brittle_tip_lines.h"
 #include "brittle_tip_rule.h"
 #include "pointers.h"
 
@@ -79,8 +82,11 @@ class BrittleTipTrack : protected Pointers {
   std::vector<Advance> tips() const;
   // keep the line of an advance for its bond (called on every rank with the same list)
   void keep_line(tagint a, tagint b, const double line[4]);
+  // keep the lines of 'from' (a pre-crack's tips) whose bonds have none yet
+  void add_missing_lines(const BrittleTipLines &from);
+  const BrittleTipLines &kept() const { return lines; }
   // every kept line, 6 doubles each (a, b, line), for restart files
-  std::vector<double> kept_lines() const;
+  std::vector<double> kept_lines() const { return lines.packed(); }
   void restore_lines(const double *v, int nlines);
 
   int pack_forward(int n, int *list, double *buf, int pbc_flag, int *pbc);
@@ -102,7 +108,7 @@ class BrittleTipTrack : protected Pointers {
   };
   std::vector<Link> links;
   std::multimap<std::pair<tagint, tagint>, int> link_of;    // by atom IDs
-  std::map<std::pair<tagint, tagint>, std::array<double, 4>> lines;
+  BrittleTipLines lines;
   std::vector<char> near, touched;
   std::vector<char> last_broken;    // the links' broken flags when near, touched and the cache were made
   mutable BrittleDEM::TipCache cache;    // the tips' geometry while no link breaks

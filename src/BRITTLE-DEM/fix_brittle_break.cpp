@@ -355,7 +355,11 @@ void FixBrittleBreak::setup(int)
     if (store) store->hand_over_break(this);
   }
   if (tips && !reference_set) set_reference();
-  if (tips) tips->invalidate();
+  if (tips) {
+    // a pre-crack's tips start from its ends (brittle/crack)
+    tips->add_missing_lines(bond->precrack_tips());
+    tips->invalidate();
+  }
   // skip's ratios of a skipped step (timing crossing) come from the bond's
   // samples of the step before: they must be this fix's steps
   if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery))
@@ -782,6 +786,19 @@ void FixBrittleBreak::book_tip_advances(std::vector<Rupture> &breaks)
 std::vector<double> FixBrittleBreak::track_lines() const
 {
   return tips ? tips->kept_lines() : std::vector<double>();
+}
+
+void FixBrittleBreak::keep_tip_line(tagint a, tagint b, const double line[4])
+{
+  if (tips) tips->keep_line(a, b, line);
+}
+
+BrittleTipLines FixBrittleBreak::tip_lines() const
+{
+  BrittleTipLines all;
+  if (tips) all = tips->kept();
+  if (const BondBrittle *b = bond ? bond : BondBrittle::of(lmp)) all.add_missing(b->precrack_tips());
+  return all;
 }
 
 void FixBrittleBreak::set_reference_position(int i, double x, double y)

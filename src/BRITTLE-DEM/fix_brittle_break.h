@@ -88,6 +88,10 @@ class FixBrittleBreak : public Fix {
   bool keeps_track_state() const { return tips && reference_set; }
   bool tracks_tips() const { return tips != nullptr; }
   std::vector<double> track_lines() const;
+  // pairs track: keep the ideal line of a tip's advance that brittle/quasistatic broke
+  void keep_tip_line(tagint a, tagint b, const double line[4]);
+  // the ideal lines the tips start from: the kept ones, and the pre-cracks' (brittle/crack)
+  BrittleTipLines tip_lines() const;
   const double *reference_position(int i) const { return reference[i]; }
   // from a data file, before the first setup sets the reference
   void set_reference_position(int i, double x, double y);

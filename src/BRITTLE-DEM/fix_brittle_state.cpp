@@ -6,6 +6,7 @@
 #include "fix_brittle_state.h"
 
 #include "atom.h"
+#include "bond_brittle.h"
 #include "brittle_state.h"
 #include "comm.h"
 #include "error.h"
@@ -95,6 +96,37 @@ FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
     written_digest(0), file_has_forces(false), file_digest(0), lines_read(0)
 {
   wd_header = 1;
+  restart_global = 1;    // the pre-cracks' tip lines
+}
+
+const BrittleTipLines &FixBrittleState::precrack_tips() const
+{
+  static const BrittleTipLines none;
+  const BondBrittle *bond = BondBrittle::of(lmp);
+  return bond ? bond->precrack_tips() : none;
+}
+
+// the bond style's pre-crack tip lines (fix property/atom has no global
+// restart data): the count, then 6 doubles each
+void FixBrittleState::write_restart(FILE *fp)
+{
+  std::vector<double> v = precrack_tips().packed();
+  v.insert(v.begin(), (double) (v.size() / 6));
+  if (comm->me != 0) return;
+  const int size = (int) (v.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(v.data(), sizeof(double), v.size(), fp);
+}
+
+void FixBrittleState::restart(char *buf)
+{
+  BondBrittle *bond = BondBrittle::of(lmp);
+  if (!bond) return;
+  double n = 0.0;
+  std::memcpy(&n, buf, sizeof(double));
+  std::vector<double> v(6 * (size_t) n);
+  std::memcpy(v.data(), buf + sizeof(double), v.size() * sizeof(double));
+  bond->precrack_tips().unpack(v.data(), (int) n);
 }
 
 int FixBrittleState::slots() const
@@ -115,7 +147,7 @@ bool FixBrittleState::ours(const char *keyword) const
 
 void FixBrittleState::write_data_header(FILE *fp, int)
 {
-  break_data.capture(modify);
+  break_data.capture(modify, precrack_tips());
   const bigint extra = break_data.extra_lines(atom->natoms);
   fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
              1 + atom->natoms * (1 + slots()) + extra, SECTION, slots(), read_command());
@@ -172,7 +204,10 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
   lines_read += n;
-  if (lines_read == announced_lines) check_complete();
+  if (lines_read == announced_lines) {
+    check_complete();
+    if (BondBrittle *bond = BondBrittle::of(lmp)) break_data.hand_over_precrack(bond->precrack_tips());
+  }
   if (!mapped) {
     atom->map_delete();
     atom->map_style = Atom::MAP_NONE;
@@ -304,7 +339,7 @@ void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
 
 void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
 {
-  break_data.capture(modify);
+  break_data.capture(modify, precrack_tips());
   nx = atom->nlocal * (1 + slots() + break_data.rows_per_atom());
   ny = COLUMNS;
   // (every rank calls this) the forces of the last step, if they are the state's
@@ -347,7 +382,8 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
   fmt::print(fp,
-             "\n{} # forces yes|no [digest] | [track N | tipline A B l0..l3 | crossing STEP] | "
+             "\n{} # forces yes|no [digest] | [track N | pretips N | tipline|pretip A B l0..l3 | "
+             "crossing STEP] | "
              "atom-ID 0 theta [fx fy fz tx ty tz] | [atom-ID -1 X Y | atom-ID -2|-3 (partner ratio)x4] | "
              "atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());

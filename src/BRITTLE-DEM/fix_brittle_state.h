@@ -20,7 +20,8 @@
    they belong to, so that a run continued from a data file starts from
    the same half kick as the unsplit run. It carries fix brittle/break's
    pairs track and timing crossing state too, as restart files do
-   (brittle_break_data.h).
+   (brittle_break_data.h), and bond style brittle's pre-crack tip lines
+   (brittle_tip_lines.h), which this fix's global restart data holds.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_BRITTLE_STATE_H
@@ -67,6 +68,10 @@ class FixBrittleState : public FixPropertyAtom {
   void write_data_section_pack(int, double **) override;
   void write_data_section_keyword(int, FILE *) override;
   void write_data_section(int, FILE *, int, double **, int) override;
+  // bond style brittle's pre-crack tip lines (brittle_tip_lines.h) go in
+  // the restart file's global part of this fix
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
  private:
   bigint announced_lines;    // of the last header line read; -1: none
@@ -87,6 +92,7 @@ class FixBrittleState : public FixPropertyAtom {
   bool ours(const char *keyword) const;
   void read_line(char *line, tagint id_offset, class BrittleState &state);
   void read_forces_line(char *line);
+  const BrittleTipLines &precrack_tips() const;
 
 };
 
