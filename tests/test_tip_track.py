@@ -4,7 +4,7 @@ solver, against exact answers:
 - the boundary-layer disk (examples/boundary-layer/in.kfield, R 30): its ring
   held at the exact LEFM field of K_I = 1 (and K_II = 0.5); the tip's K_eq
   over the field's MTS value is 1 to the lattice's discretisation at every
-  lattice angle (measured 0.995-1.006 for mode I, 0.978-1.001 mixed);
+  lattice angle (measured 0.998-1.006 for mode I, 0.978-1.001 mixed);
 - the MT panel 4/22 at L/d 44 at phi 0, pi/12, pi/6: no arrest (the peak is
   the first rupture), and the peaks within 3% of phi 0's (the bar issue 14 sets at L/d 88), where the paper's
   rule (pairs intact) arrests at pi/6.
