@@ -427,8 +427,8 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
         L += quasistatic_section(plain, every, static, results, rel)
         L += lattice_factor_section(qs)
     # sections that other studies write: benchmarks/lefm_limit.py report, orientation.py report, hole_facets.py,
-    # track_dynamics.py report, timestep_convergence.py report, check_skip.py
-    for study in ("lefm_limit", "orientation", "lattice_path", "hole_facets", "track_dynamics", "timestep",
+    # kinked_tips.py, track_dynamics.py report, timestep_convergence.py report, check_skip.py
+    for study in ("lefm_limit", "orientation", "lattice_path", "kinked_tips", "hole_facets", "track_dynamics", "timestep",
                   "check_skip"):
         path = os.path.join(ROOT, "benchmarks", "results", study, "section.md")
         if os.path.exists(path):

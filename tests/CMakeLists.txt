@@ -180,6 +180,8 @@ bad_input(break_rule "-var;fixbreak;fix b all brittle/break 1 kic 1 rule some" "
 bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both" "ERROR: Fix brittle/break: pairs must be intact, any, tip or track, got both")
 bad_input(break_tip_domain "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_domain 3 2"
   "ERROR: Fix brittle/break: tip_domain needs 0 < r_in < r_out \\(in disk diameters\\), got 3 2")
+bad_input(break_tip_integral "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_integral bent"
+  "ERROR: Fix brittle/break: tip_integral must be straight or kinked, got bent")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 bad_input(break_timing "-var;fixbreak;fix b all brittle/break 1 kic 1 timing soon" "ERROR: Fix brittle/break: timing must be auto, crossing or check, got soon")
 bad_input(break_timing_worst "-var;fixbreak;fix b all brittle/break 1 kic 1 rule worst timing crossing"
@@ -442,6 +444,12 @@ if(python_found AND MPIEXEC_EXECUTABLE)
   add_test(NAME data_file_state_round_trip
     COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_data_state.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   set_tests_properties(data_file_state_round_trip PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+# pairs track's tip_integral kinked against the first-order kink functions
+if(python_found)
+  add_test(NAME tip_integral_kinked
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_kinked_tip.py ${LMP} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(tip_integral_kinked PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # a pre-crack's tip lines (brittle/crack, for pairs track): the exact ends,
 # through restart and data files on 1 and 2 ranks, and the first advance from them

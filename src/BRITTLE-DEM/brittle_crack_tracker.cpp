@@ -235,6 +235,18 @@ double CrackTracker::crack_length_behind(int t, double enough) const
   return length;
 }
 
+std::vector<CrackTracker::Line> CrackTracker::ideal_path(int t, int walk) const
+{
+  std::vector<Line> out;
+  walk_back(t, [&](int e, int) {
+    const auto it = lines.find(e);
+    if (it == lines.end()) return false;
+    out.push_back(it->second);
+    return (int) out.size() < walk;
+  });
+  return out;
+}
+
 CrackTracker::Advance CrackTracker::advance(int t, const Line &at, double dx, double dy) const
 {
   Advance best{-1, at};

@@ -65,6 +65,9 @@ class CrackTracker {
   double crack_length_behind(int t, double enough) const;
   // the exit of tip t along direction (dx, dy) from its ideal line
   Advance advance(int t, const Line &at, double dx, double dy) const;
+  // the stored ideal lines of the edges the crack crossed into tip t, the
+  // entry edge's first, up to 'walk' of them or the first edge with none
+  std::vector<Line> ideal_path(int t, int walk) const;
   // keep the line of an advance for its exit link
   void store(int link, const Line &l) { lines[link] = l; }
   // the triangles whose centroids lie within r of (x, y)

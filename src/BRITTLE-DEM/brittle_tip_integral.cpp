@@ -82,28 +82,72 @@ bool linear_gradient(const double *X, const double *Y, const double *w, double &
 }
 }    // namespace
 
+void TipIntegral::to_frame(double x, double y, double &x1, double &x2) const
+{
+  const double dx = x - f.x, dy = y - f.y;
+  x1 = f.tx * dx + f.ty * dy;
+  x2 = -f.ty * dx + f.tx * dy;
+}
+
+bool TipIntegral::gradient_operator(const TipTriangle &field, double G[2][3]) const
+{
+  double FX[3], FY[3];
+  for (int a = 0; a < 3; a++) to_frame(field.x[a], field.y[a], FX[a], FY[a]);
+  const double a11 = FX[1] - FX[0], a12 = FX[2] - FX[0], a21 = FY[1] - FY[0], a22 = FY[2] - FY[0];
+  const double fdet = a11 * a22 - a12 * a21;
+  if (fdet == 0.0) return false;
+  G[0][0] = (a21 - a22) / fdet, G[0][1] = a22 / fdet, G[0][2] = -a21 / fdet;
+  G[1][0] = (a12 - a11) / fdet, G[1][1] = -a12 / fdet, G[1][2] = a11 / fdet;
+  return true;
+}
+
+void TipIntegral::to_weights(const double C[2][2][2], const double G[2][3], TipWeights &out) const
+{
+  // U_0 = tx ux + ty uy, U_1 = -ty ux + tx uy
+  const double R[2][2] = {{f.tx, f.ty}, {-f.ty, f.tx}};
+  for (int m = 0; m < 2; m++)
+    for (int a = 0; a < 3; a++)
+      for (int c = 0; c < 2; c++) {
+        double v = 0.0;
+        for (int i = 0; i < 2; i++)
+          for (int k = 0; k < 2; k++) v += C[m][i][k] * G[k][a] * R[i][c];
+        out.w[m][a][c] = v;
+      }
+}
+
+void TipIntegral::aux_fields(int m, double x1, double x2, double ga[2][2], double ea[2][2], double sa[2][2]) const
+{
+  aux_gradient(m, x1, x2, ga);
+  ea[0][0] = ga[0][0];
+  ea[1][1] = ga[1][1];
+  ea[0][1] = ea[1][0] = 0.5 * (ga[0][1] + ga[1][0]);
+  hooke(E, nu, ea, sa);
+}
+
+namespace {
+// the stress of the unit displacement gradient du[ii][kk] = 1
+void unit_stress(double E, double nu, int ii, int kk, double du[2][2], double s[2][2])
+{
+  du[0][0] = du[0][1] = du[1][0] = du[1][1] = 0.0;
+  du[ii][kk] = 1.0;
+  const double e[2][2] = {{du[0][0], 0.5 * (du[0][1] + du[1][0])}, {0.5 * (du[0][1] + du[1][0]), du[1][1]}};
+  hooke(E, nu, e, s);
+}
+}    // namespace
+
 bool TipIntegral::weights(const TipTriangle &t, const TipTriangle &field, TipWeights &out) const
 {
   // corners in the tip's frame
-  double X[3], Y[3], q[3], FX[3], FY[3];
+  double X[3], Y[3], q[3];
   for (int a = 0; a < 3; a++) {
-    const double dx = t.x[a] - f.x, dy = t.y[a] - f.y;
-    X[a] = f.tx * dx + f.ty * dy;
-    Y[a] = -f.ty * dx + f.tx * dy;
+    to_frame(t.x[a], t.y[a], X[a], Y[a]);
     q[a] = q_of(X[a], Y[a]);
-    const double fx = field.x[a] - f.x, fy = field.y[a] - f.y;
-    FX[a] = f.tx * fx + f.ty * fy;
-    FY[a] = -f.ty * fx + f.tx * fy;
   }
   if (q[0] == q[1] && q[1] == q[2]) return false;    // q_,j = 0
   double dq[2];
   if (!linear_gradient(X, Y, q, dq[0], dq[1])) return false;
-  // the field's displacement gradient du[i][k] = sum_a G[k][a] U_i(a), U in the tip's frame
-  const double a11 = FX[1] - FX[0], a12 = FX[2] - FX[0], a21 = FY[1] - FY[0], a22 = FY[2] - FY[0];
-  const double fdet = a11 * a22 - a12 * a21;
-  if (fdet == 0.0) return false;
-  const double G[2][3] = {{(a21 - a22) / fdet, a22 / fdet, -a21 / fdet},
-                          {(a12 - a11) / fdet, -a12 / fdet, a11 / fdet}};
+  double G[2][3];
+  if (!gradient_operator(field, G)) return false;
   const double det = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   const double area = 0.5 * std::fabs(det);
   // C[m][i][k]: the integrand's coefficient of du[i][k], summed over the
@@ -120,20 +164,12 @@ bool TipIntegral::weights(const TipTriangle &t, const TipTriangle &field, TipWei
     if (x1 < 0.0 && std::fabs(x2) < 1e-4 * r) x2 = std::copysign(1e-4 * r, cy - x2);
     for (int m = 0; m < 2; m++) {
       double ga[2][2], ea[2][2], sa[2][2];
-      aux_gradient(m, x1, x2, ga);
-      ea[0][0] = ga[0][0];
-      ea[1][1] = ga[1][1];
-      ea[0][1] = ea[1][0] = 0.5 * (ga[0][1] + ga[1][0]);
-      hooke(E, nu, ea, sa);
+      aux_fields(m, x1, x2, ga, ea, sa);
       // I = sum_j (s_ij(du) ga_i0 + sa_ij du_i0) dq_j - W(du) dq_0, linear in du
       for (int ii = 0; ii < 2; ii++)
         for (int kk = 0; kk < 2; kk++) {
-          double du[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
-          du[ii][kk] = 1.0;
-          const double e[2][2] = {{du[0][0], 0.5 * (du[0][1] + du[1][0])},
-                                  {0.5 * (du[0][1] + du[1][0]), du[1][1]}};
-          double s[2][2];
-          hooke(E, nu, e, s);
+          double du[2][2], s[2][2];
+          unit_stress(E, nu, ii, kk, du, s);
           double W = 0.0;
           for (int i = 0; i < 2; i++)
             for (int k = 0; k < 2; k++) W += s[i][k] * ea[i][k];
@@ -147,16 +183,57 @@ bool TipIntegral::weights(const TipTriangle &t, const TipTriangle &field, TipWei
         }
     }
   }
-  // U_0 = tx ux + ty uy, U_1 = -ty ux + tx uy
-  const double R[2][2] = {{f.tx, f.ty}, {-f.ty, f.tx}};
-  for (int m = 0; m < 2; m++)
-    for (int a = 0; a < 3; a++)
-      for (int c = 0; c < 2; c++) {
-        double v = 0.0;
-        for (int i = 0; i < 2; i++)
-          for (int k = 0; k < 2; k++) v += C[m][i][k] * G[k][a] * R[i][c];
-        out.w[m][a][c] = v;
+  to_weights(C, G, out);
+  return true;
+}
+
+bool TipIntegral::cut_weights(double x, double y, double ds, const TipTriangle &field, TipWeights &out) const
+{
+  double x1, x2, G[2][3];
+  to_frame(x, y, x1, x2);
+  const double q = q_of(x1, x2), r = std::hypot(x1, x2);
+  if (q == 0.0 || r == 0.0 || !gradient_operator(field, G)) return false;
+  // [[u^aux_i,1]] on the cut: the opening (kappa + 1) / mu sqrt(r / 2 pi)
+  // along e2 (mode I) or e1 (mode II), and r = -x1 there
+  const double jump = -(kappa + 1.0) / (2.0 * mu * std::sqrt(2.0 * PI * r));
+  double C[2][2][2] = {};
+  for (int m = 0; m < 2; m++) {
+    const int i = m == 0 ? 1 : 0;
+    for (int ii = 0; ii < 2; ii++)
+      for (int kk = 0; kk < 2; kk++) {
+        double du[2][2], s[2][2];
+        unit_stress(E, nu, ii, kk, du, s);
+        C[m][ii][kk] = s[i][1] * jump * q * ds;
       }
+  }
+  to_weights(C, G, out);
+  return true;
+}
+
+bool TipIntegral::face_weights(double x, double y, double ds, double mx, double my, const TipTriangle &field,
+                               TipWeights &out) const
+{
+  double x1, x2, G[2][3];
+  to_frame(x, y, x1, x2);
+  const double q = q_of(x1, x2);
+  if (q == 0.0 || !gradient_operator(field, G)) return false;
+  const double m1 = f.tx * mx + f.ty * my, m2 = -f.ty * mx + f.tx * my;    // the normal in the frame
+  double C[2][2][2] = {};
+  for (int m = 0; m < 2; m++) {
+    double ga[2][2], ea[2][2], sa[2][2];
+    aux_fields(m, x1, x2, ga, ea, sa);
+    const double t_aux[2] = {sa[0][0] * m1 + sa[0][1] * m2, sa[1][0] * m1 + sa[1][1] * m2};
+    for (int ii = 0; ii < 2; ii++)
+      for (int kk = 0; kk < 2; kk++) {
+        double du[2][2], s[2][2];
+        unit_stress(E, nu, ii, kk, du, s);
+        double W = 0.0;
+        for (int i = 0; i < 2; i++)
+          for (int k = 0; k < 2; k++) W += s[i][k] * ea[i][k];
+        C[m][ii][kk] = (W * m1 - (t_aux[0] * du[0][0] + t_aux[1] * du[1][0])) * q * ds;
+      }
+  }
+  to_weights(C, G, out);
   return true;
 }
 

@@ -61,6 +61,19 @@ class TipIntegral {
   // whose domain and cracks stay as they are is evaluated by a dot product.
   bool weights(const TipTriangle &t, const TipTriangle &field, TipWeights &out) const;
 
+  // The line terms of a kinked crack, linear forms like weights(). When the
+  // parent crack's faces lie in the domain, the auxiliary field (a straight
+  // crack along the frame) is not traction-free on them, and its own cut
+  // (x1 < 0, x2 = 0) runs through material beyond the kink: the divergence
+  // theorem then leaves a term on each. At the point (x, y) of such a line,
+  // over the length ds, with the material's strain that of 'field':
+  // the cut, sum_i s_i2 [[u^aux_i,1]] q ds ([[.]]: the x2 > 0 side's minus the other's)
+  bool cut_weights(double x, double y, double ds, const TipTriangle &field, TipWeights &out) const;
+  // a traction-free face of outward normal (mx, my) (out of the material):
+  // (s : e^aux m_1 - (s^aux m) . u_,1) q ds
+  bool face_weights(double x, double y, double ds, double mx, double my, const TipTriangle &field,
+                    TipWeights &out) const;
+
  private:
   TipFrame f;
   TipDomain dom;
@@ -68,6 +81,14 @@ class TipIntegral {
   double M[2] = {0.0, 0.0};
 
   double q_of(double x1, double x2) const;
+  // the tip frame's coordinates of (x, y)
+  void to_frame(double x, double y, double &x1, double &x2) const;
+  // the field's displacement gradient du[i][k] = sum_a G[k][a] U_i(a) (U in the frame)
+  bool gradient_operator(const TipTriangle &field, double G[2][3]) const;
+  // weights from the coefficients C[m][i][k] of du[i][k]
+  void to_weights(const double C[2][2][2], const double G[2][3], TipWeights &out) const;
+  // the auxiliary strain and stress of mode m at (x1, x2)
+  void aux_fields(int m, double x1, double x2, double ga[2][2], double ea[2][2], double sa[2][2]) const;
   // gradient of the auxiliary displacement of mode m at (x1, x2), tip frame
   void aux_gradient(int m, double x1, double x2, double g[2][2]) const;
   void aux_displacement(int m, double x1, double x2, double &u1, double &u2) const;

@@ -24,30 +24,59 @@ TipTriangle corners(const CrackTracker::Triangle &t, const std::vector<double> &
   return c;
 }
 
-TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize &size, const TipMaterial &m)
+constexpr double LINE_STEP = 0.25;    // the line terms' sample spacing, in d
+// A turn of more than this between two advances in a row is a kink: a
+// smooth path turns less per advance (d / sqrt 3 long) unless its radius
+// is below 3.3 d. Smaller turns are left to the frame.
+constexpr double KINK = 10.0 * 3.14159265358979323846 / 180.0;
+
+// the intact triangle whose strain stands for the material's at (x, y): the
+// nearest by centroid, on the side 'side' of the normal (nx, ny) unless 0
+int field_triangle(const CrackTracker &tracker, double x, double y, double d, double nx, double ny, int side)
+{
+  std::vector<int> near;
+  tracker.triangles_near(x, y, 1.5 * d, near);
+  const auto &tri = tracker.triangles();
+  int best = -1;
+  double best_r = 0.0;
+  for (int o : near) {
+    if (tracker.broken_edges(o) != 0) continue;
+    const double dx = tri[o].cx - x, dy = tri[o].cy - y;
+    if (side != 0 && side * (dx * nx + dy * ny) <= 0.0) continue;
+    const double r = std::hypot(dx, dy);
+    if (best < 0 || r < best_r) best = o, best_r = r;
+  }
+  return best;
+}
+
+// the first line of path after 'from' whose direction turns by more than
+// 'turn' from the one before it: where the crack behind kinked; 0 if none
+size_t first_turn(const std::vector<CrackTracker::Line> &path, size_t from, double turn)
+{
+  const double cos_turn = std::cos(turn);
+  for (size_t j = from + 1; j < path.size(); j++)
+    if (path[j - 1].tx * path[j].tx + path[j - 1].ty * path[j].ty < cos_turn) return j;
+  return 0;
+}
+
+// The interaction integral's weights about centre (its point, its
+// direction the frame) over the annulus r_in..r_out, into g. path: the
+// ideal lines of the crack behind centre (path[from] is centre's own), the
+// crack running back from each line's point along its direction to the
+// next one's, and on from the last along its direction. Where that crack
+// kinks away from the frame's axis the auxiliary field's cut runs through
+// material and the faces beyond are not along the axis: the line terms of
+// brittle_tip_integral.h keep the integral exact there.
+void integral_weights(const CrackTracker &tracker, const CrackTracker::Line &centre,
+                      const std::vector<CrackTracker::Line> &path, size_t from, double r_in, double r_out,
+                      TipGeometry &g)
 {
   const std::vector<double> &xy = tracker.positions();
   const auto &tri = tracker.triangles();
-  const CrackTracker::Line l = tracker.line_at(t);
-  const double behind = tracker.crack_length_behind(t, size.r_out * m.d);
-  // at least the first ring of triangles around the tip (1.5 d)
-  const double shrink = std::max(std::min(1.0, behind / (size.r_out * m.d)), 1.5 / size.r_out);
-  const double r_in = shrink * size.r_in * m.d, r_out = shrink * size.r_out * m.d;
-  // the frame is the crack's own direction within the domain (the
-  // integral assumes a straight crack there): the mean of the ideal
-  // directions of the edges it crossed within r_out (a pre-crack's: the
-  // line fitted to it). Not the tip's ideal direction alone: after a kink
-  // the crack behind the tip still runs the old way, and the integral in
-  // the kinked frame would read the old crack as mode II.
-  const int walk = (int) std::ceil(r_out / (m.d / std::sqrt(3.0))) + 1;
-  const CrackTracker::Line pre = tracker.line_at(t, -1);
-  TipGeometry g{l, pre.tx, pre.ty, m, {}, {}};
-  tracker.mean_direction(t, walk, pre.tx, pre.ty, g.fx, g.fy);
-  TipIntegral integral({l.px, l.py, g.fx, g.fy}, {r_in, r_out}, m.E, m.nu);
+  const TipMaterial &m = g.material;
+  TipIntegral integral({centre.px, centre.py, centre.tx, centre.ty}, {r_in, r_out}, m.E, m.nu);
   std::map<int, int> slot;    // disk -> its entry in g.disk
-  auto add = [&](int o, int field) {
-    TipWeights w;
-    if (!integral.weights(corners(tri[o], xy), corners(tri[field], xy), w)) return;
+  auto add_weights = [&](int field, const TipWeights &w) {
     for (int a = 0; a < 3; a++) {
       const int v = tri[field].v[a];
       auto it = slot.find(v);
@@ -60,9 +89,13 @@ TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize
         for (int c = 0; c < 2; c++) g.w[4 * it->second + 2 * mode + c] += w.w[mode][a][c];
     }
   };
+  auto add = [&](int o, int field) {
+    TipWeights w;
+    if (integral.weights(corners(tri[o], xy), corners(tri[field], xy), w)) add_weights(field, w);
+  };
   // every triangle with a corner in the annulus: centroids within r_out + d
   std::vector<int> near;
-  tracker.triangles_near(l.px, l.py, r_out + m.d, near);
+  tracker.triangles_near(centre.px, centre.py, r_out + m.d, near);
   for (int o : near) {
     const int nb = tracker.broken_edges(o);
     if (nb == 0) {
@@ -74,6 +107,76 @@ TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize
       if (n >= 0) add(o, n);
     }
   }
+  const size_t turn = path.empty() ? 0 : first_turn(path, from, KINK);
+  if (!turn) return;
+  const CrackTracker::Line &v = path[turn];
+  if (std::hypot(v.px - centre.px, v.py - centre.py) >= r_out) return;
+  const double h = LINE_STEP * m.d;
+  // the auxiliary cut beyond the turn: back from the centre along the frame
+  const double b = std::max(0.0, (centre.px - v.px) * centre.tx + (centre.py - v.py) * centre.ty);
+  for (double s = b + 0.5 * h; s < r_out; s += h) {
+    const double x = centre.px - s * centre.tx, y = centre.py - s * centre.ty;
+    const int field = field_triangle(tracker, x, y, m.d, 0.0, 0.0, 0);
+    TipWeights w;
+    if (field >= 0 && integral.cut_weights(x, y, h, corners(tri[field], xy), w)) add_weights(field, w);
+  }
+  // both faces of every segment beyond the turn, then of the last line's continuation
+  for (size_t j = turn; j < path.size(); j++) {
+    const CrackTracker::Line &sg = path[j];
+    const double len = j + 1 < path.size() ? std::hypot(sg.px - path[j + 1].px, sg.py - path[j + 1].py)
+                                           : r_out + std::hypot(sg.px - centre.px, sg.py - centre.py);
+    const double nx = -sg.ty, ny = sg.tx;
+    for (double s = 0.5 * h; s < len; s += h) {
+      const double x = sg.px - s * sg.tx, y = sg.py - s * sg.ty;
+      for (int side = -1; side <= 1; side += 2) {
+        const int field = field_triangle(tracker, x, y, m.d, nx, ny, side);
+        TipWeights w;
+        // the outward normal points from the material, on side 'side', into the crack
+        if (field >= 0 && integral.face_weights(x, y, h, -side * nx, -side * ny, corners(tri[field], xy), w))
+          add_weights(field, w);
+      }
+    }
+  }
+}
+
+TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize &size, const TipMaterial &m)
+{
+  const CrackTracker::Line l = tracker.line_at(t);
+  const double behind = tracker.crack_length_behind(t, size.r_out * m.d);
+  // at least the first ring of triangles around the tip (1.5 d)
+  const double shrink = std::max(std::min(1.0, behind / (size.r_out * m.d)), 1.5 / size.r_out);
+  const double r_in = shrink * size.r_in * m.d, r_out = shrink * size.r_out * m.d;
+  const int walk = (int) std::ceil(r_out / (m.d / std::sqrt(3.0))) + 1;
+  TipGeometry g{l, l.tx, l.ty, m, {}, {}, 0.0};
+  const std::vector<CrackTracker::Line> path =
+      size.kinked ? tracker.ideal_path(t, 4 * walk) : std::vector<CrackTracker::Line>();
+  if (path.empty()) {
+    // tip_integral straight (or no ideal lines behind the tip): the frame
+    // is the crack's mean direction within the domain (a pre-crack's: the
+    // line fitted to it), as the integral assumes a straight crack there.
+    // Not the tip's ideal direction alone: after a kink the crack behind the
+    // tip still runs the old way, and the integral in the kinked frame
+    // would read the old crack as mode II.
+    const CrackTracker::Line pre = tracker.line_at(t, -1);
+    tracker.mean_direction(t, walk, pre.tx, pre.ty, g.fx, g.fy);
+    integral_weights(tracker, {l.px, l.py, g.fx, g.fy}, {}, 0, r_in, r_out, g);
+    return g;
+  }
+  // tip_integral kinked: the tip's own frame, the kink's line terms
+  const size_t turn = first_turn(path, 0, KINK);
+  if (!turn || std::hypot(path[turn].px - l.px, path[turn].py - l.py) >= r_in) {
+    // no kink within the inner radius, where the integral resolves it
+    integral_weights(tracker, l, path, 0, r_in, r_out, g);
+    return g;
+  }
+  // A branch shorter than r_in: the annulus sees the parent crack's field,
+  // so the integral reads the parent's K about the kink's point, in the
+  // parent's frame, and the branch tip's K follows by the first-order kink
+  // functions (evaluate_tips). After an MTS kink its K_II is then 0: a
+  // young branch grows straight, at the parent's K_eq.
+  const CrackTracker::Line &v = path[turn];
+  g.kink = std::atan2(v.tx * l.ty - v.ty * l.tx, v.tx * l.tx + v.ty * l.ty);
+  integral_weights(tracker, v, path, turn, r_in, r_out, g);
   return g;
 }
 }    // namespace
@@ -101,7 +204,13 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker, c
       for (int m = 0; m < 2; m++)
         for (int c = 0; c < 2; c++) M[m] += g->w[4 * q + 2 * m + c] * u[3 * g->disk[q] + c];
     const double E = g->material.E;
-    const TipIntensity K{0.5 * E * M[0], 0.5 * E * M[1]};
+    TipIntensity K{0.5 * E * M[0], 0.5 * E * M[1]};
+    if (g->kink != 0.0) {
+      // the branch tip's K from the parent's (Cotterell and Rice's first order)
+      const double th = g->kink, c = 0.5 * std::cos(0.5 * th);
+      K = {c * (K.K_I * (1.0 + std::cos(th)) - 3.0 * K.K_II * std::sin(th)),
+           c * (K.K_I * std::sin(th) + K.K_II * (3.0 * std::cos(th) - 1.0))};
+    }
     const CrackTracker::Line &l = g->line;
     TipAdvance a{t, K.K_I, K.K_II, {0.0, 0.0}, {-1, l}};
     if (K.K_I > 0.0 || K.K_II != 0.0) {

@@ -30,6 +30,7 @@ namespace BrittleDEM {
 
 struct TipDomainSize {
   double r_in = 2.0, r_out = 6.0;    // in disk diameters
+  bool kinked = false;               // tip_integral kinked (brittle_tip_rule.cpp)
 };
 
 struct TipMaterial {
@@ -54,6 +55,7 @@ struct TipGeometry {
   TipMaterial material;
   std::vector<int> disk;       // M_m = sum_q w[4 q + 2 m + c] u[3 disk[q] + c]
   std::vector<double> w;
+  double kink;                 // != 0: M reads the parent's K, the branch turned by this from it
 };
 using TipCache = std::map<int, TipGeometry>;    // by tip triangle
 

@@ -84,7 +84,8 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
-       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [timing auto|crossing|check]
+       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [tip_integral straight|kinked]
+       [timing auto|crossing|check]
        [skip no|yes] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
@@ -174,6 +175,12 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
         BrittleHost::all(error, FLERR, "Fix brittle/break: tip_domain needs 0 < r_in < r_out (in disk diameters), got {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
+    } else if (key == "tip_integral") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "straight") == 0) tip_size.kinked = false;
+      else if (strcmp(arg[iarg + 1], "kinked") == 0) tip_size.kinked = true;
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: tip_integral must be straight or kinked, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "timing") {
       need(1);
       if (strcmp(arg[iarg + 1], "check") == 0) timing = AT_CHECK;

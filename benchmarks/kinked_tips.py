@@ -1,0 +1,133 @@
+#!/usr/bin/python3
+"""pairs track's two interaction integrals at a kinked tip (issue 14):
+fix brittle/break tip_integral straight (the default: the frame of the
+crack's mean direction in the domain) against kinked (the tip's own frame
+with the kink's line terms; a branch shorter than r_in from its parent's K
+by the first-order kink functions; doc/fix_brittle_break.rst).
+
+- kfield: tests/decks/in.kinked_tip, a crack in the boundary-layer disk (R
+  30 d, the exact field of K_I = 1 on its ring) with a straight branch of b
+  d at theta, cut so that its edges keep the branch's line: the branch tip's
+  K_eq against the first-order kink functions (Cotterell and Rice) times the
+  K of a straight extension by b (theta = 0), over three domains.
+- biaxial: examples/biaxial/in.biaxial under brittle/quasistatic, the kinks
+  over 0.05 L at both tips (MTS -70.5 deg), at the lattice angles k pi/24.
+
+    /usr/bin/python3 benchmarks/kinked_tips.py [--sizes 88 176] [--jobs 2]   # ~4 min
+
+Writes benchmarks/results/kinked_tips/{results.json,section.md} (REPORT.md's
+section "Kinked tips", through benchmarks/report.py).
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+OUT = os.path.join(ROOT, "benchmarks", "results", "kinked_tips")
+ANGLES = ["0", "PI/24", "PI/12", "PI/8", "PI/6"]
+INTEGRALS = ["straight", "kinked"]
+MTS_KINK = -70.53
+DOMAINS = [(1.5, 4.5), (2, 6), (3, 9)]
+
+
+def kfield(launcher, theta, branch, integral, dom, tmp):
+    import test_kinked_tip as t    # its branch pieces and first-order kink functions
+    inc = os.path.join(tmp, f"p{theta}_{branch}.inc")
+    with open(inc, "w") as f:
+        f.write(t.pieces(theta, branch))
+    cmd = [launcher, "-in", os.path.join(ROOT, "tests", "decks", "in.kinked_tip"), "-log", "none",
+           "-var", "kink", str(theta), "-var", "branch", str(branch), "-var", "pieces", inc,
+           "-var", "integral", integral, "-var", "rin", str(dom[0]), "-var", "rout", str(dom[1])]
+    p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, check=True)
+    return float(re.search(r"K_eq ([0-9.eE+-]+) at", p.stdout).group(1))
+
+
+def biaxial(launcher, Ld, phi, integral):
+    with tempfile.TemporaryDirectory() as tmp:
+        files = {k: os.path.join(tmp, f) for k, f in (("lattice", "lattice.dump"), ("bonds", "bonds.txt"),
+                                                        ("kinkfile", "kink.inc"), ("pathfile", "path.json"),
+                                                        ("series", "series.txt"), ("result", "result.json"),
+                                                        ("ruptures", "ruptures.txt"))}
+        cmd = [launcher, "-in", "in.biaxial", "-log", "none", "-screen", "none", "-var", "solver", "quasistatic",
+               "-var", "Ld", str(Ld), "-var", "phi", phi, "-var", "pairs", "track", "-var", "tip_integral", integral]
+        for k, f in files.items():
+            cmd += ["-var", k, f]
+        env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+        subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "biaxial"), check=True, capture_output=True, env=env)
+        with open(files["result"]) as f:
+            r = json.loads(f.read().strip().splitlines()[-1])
+    return {"Ld": Ld, "phi": phi, "integral": integral, "kink1_deg": r["kink1_deg"], "kink2_deg": r["kink2_deg"]}
+
+
+def section(res):
+    out = ["", "## Kinked tips", "",
+           "pairs track's interaction integral at a kinked tip, `tip_integral straight` (the default: the frame of "
+           "the crack's mean direction in the domain) against `kinked` (the tip's own frame with the kink's line "
+           "terms, a branch shorter than r_in from its parent's K by the first-order kink functions; "
+           "`doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/kinked_tips.py`.", "",
+           "A branch of b d at theta from a crack in the boundary-layer disk (tests/decks/in.kinked_tip, R 30 d, "
+           "the ring at the exact field of K_I = 1): the branch tip's K_eq over domains 1.5-4.5, 2-6 and 3-9 d, "
+           "against the first-order kink functions (Cotterell and Rice) times the K of a straight extension by b.", "",
+           "| theta | b (d) | first order | straight | kinked |", "|---|---|---|---|---|"]
+    for k in res["kfield"]:
+        def cell(v):
+            return " / ".join(f"{x:.4f}" for x in v) + f" ({100 * (max(v, key=lambda x: abs(x / k['want'] - 1)) / k['want'] - 1):+.1f}%)"
+        out.append(f"| {k['theta']} | {k['branch']} | {k['want']:.4f} | {cell(k['straight'])} | {cell(k['kinked'])} |")
+    out += ["", "(the largest deviation from the first-order value in brackets)", "",
+            "The biaxial plate (examples/biaxial, brittle/quasistatic): the kinks over 0.05 L, right / left tip "
+            "(MTS -70.5 deg; issue 14's bar +/-5 deg at L/d 88), and how many of the 10 tips lie within 5 deg.", "",
+            "| integral | L/d | " + " | ".join(f"phi = {a}" for a in ANGLES) + " | within 5 deg |",
+            "|---|---|" + "---|" * (len(ANGLES) + 1)]
+    for integral in INTEGRALS:
+        for Ld in sorted({b["Ld"] for b in res["biaxial"]}):
+            row = [b for b in res["biaxial"] if b["integral"] == integral and b["Ld"] == Ld]
+            row.sort(key=lambda b: ANGLES.index(b["phi"]))
+            n = sum(abs(b[k] - MTS_KINK) <= 5.0 for b in row for k in ("kink1_deg", "kink2_deg"))
+            out.append(f"| {integral} | {Ld} | " + " | ".join(f"{b['kink1_deg']:.1f} / {b['kink2_deg']:.1f}" for b in row)
+                       + f" | {n}/{2 * len(row)} |")
+    out += ["", "Raw results: [`benchmarks/results/kinked_tips/results.json`](benchmarks/results/kinked_tips/results.json)."]
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[88, 176])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    args = ap.parse_args()
+    import test_kinked_tip as t
+    res = {"kfield": [], "biaxial": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for branch in (1, 3):
+            ext = kfield(args.launcher, 1e-4, branch, "kinked", (2, 6), tmp)
+            for theta in (20, 40, 60):
+                row = {"theta": theta, "branch": branch, "extension": ext, "want": ext * t.first_order(theta)}
+                for integral in INTEGRALS:
+                    row[integral] = [kfield(args.launcher, theta, branch, integral, dom, tmp) for dom in DOMAINS]
+                print(f"kfield theta {theta} b {branch}: first order {row['want']:.4f}, straight "
+                      f"{row['straight']}, kinked {row['kinked']}", flush=True)
+                res["kfield"].append(row)
+    cases = [(Ld, phi, integral) for Ld in args.sizes for phi in ANGLES for integral in INTEGRALS]
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+        for r in pool.map(lambda c: biaxial(args.launcher, *c), cases):
+            print(f"biaxial L/d {r['Ld']} phi {r['phi']} {r['integral']}: {r['kink1_deg']:.1f} / {r['kink2_deg']:.1f}",
+                  flush=True)
+            res["biaxial"].append(r)
+    os.makedirs(OUT, exist_ok=True)
+    with open(os.path.join(OUT, "results.json"), "w") as f:
+        json.dump(res, f, indent=1)
+    with open(os.path.join(OUT, "section.md"), "w") as f:
+        f.write("\n".join(section(res)) + "\n")
+    print("wrote", os.path.join(OUT, "section.md"))
+
+
+if __name__ == "__main__":
+    main()
