@@ -46,16 +46,17 @@ MTS_KINK = -70.53    # pure mode II, both tips (turned towards the same side in 
 OUT = os.path.join(ROOT, "benchmarks", "results", "lattice_path")
 
 
-def run_deck(launcher, Ld, phi, tmp):
-    """The biaxial deck under pairs track: its result line and the lattice at the end."""
+def run_deck(launcher, Ld, phi, tmp, extra=()):
+    """The biaxial deck under pairs track (and the deck variables 'extra', (name, value) pairs): its
+    result line and the lattice at the end."""
     files = {k: os.path.join(tmp, f) for k, f in (("lattice", "lattice.dump"), ("bonds", "bonds.txt"),
                                                     ("kinkfile", "kink.inc"), ("pathfile", "path.json"),
                                                     ("series", "series.txt"), ("result", "result.json"),
                                                     ("ruptures", "ruptures.txt"))}
     cmd = [launcher, "-in", "in.biaxial", "-log", os.path.join(tmp, "log.lammps"), "-screen", "none",
            "-var", "solver", "quasistatic", "-var", "Ld", str(Ld), "-var", "phi", phi, "-var", "pairs", "track"]
-    for k, f in files.items():
-        cmd += ["-var", k, f]
+    for k, f in list(files.items()) + list(extra):
+        cmd += ["-var", k, str(f)]
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "biaxial"), check=True, capture_output=True, env=env)
     with open(files["result"]) as f:

@@ -21,16 +21,16 @@ section "Kinked tips", through benchmarks/report.py).
 import argparse
 import concurrent.futures
 import json
-import math
 import os
-import re
-import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests"))
+import test_kinked_tip    # noqa: E402  (its branch pieces, deck runner and first-order kink functions)
+sys.path.insert(0, HERE)
+import biaxial_lattice_path    # noqa: E402  (its biaxial deck runner)
 OUT = os.path.join(ROOT, "benchmarks", "results", "kinked_tips")
 ANGLES = ["0", "PI/24", "PI/12", "PI/8", "PI/6"]
 INTEGRALS = ["straight", "kinked"]
@@ -39,31 +39,13 @@ DOMAINS = [(1.5, 4.5), (2, 6), (3, 9)]
 
 
 def kfield(launcher, theta, branch, integral, dom, tmp):
-    import test_kinked_tip as t    # its branch pieces and first-order kink functions
-    inc = os.path.join(tmp, f"p{theta}_{branch}.inc")
-    with open(inc, "w") as f:
-        f.write(t.pieces(theta, branch))
-    cmd = [launcher, "-in", os.path.join(ROOT, "tests", "decks", "in.kinked_tip"), "-log", "none",
-           "-var", "kink", str(theta), "-var", "branch", str(branch), "-var", "pieces", inc,
-           "-var", "integral", integral, "-var", "rin", str(dom[0]), "-var", "rout", str(dom[1])]
-    p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, check=True)
-    return float(re.search(r"K_eq ([0-9.eE+-]+) at", p.stdout).group(1))
+    return test_kinked_tip.k_eq(launcher, os.path.join(ROOT, "tests", "decks", "in.kinked_tip"), tmp, theta,
+                                branch, integral, *dom)
 
 
 def biaxial(launcher, Ld, phi, integral):
     with tempfile.TemporaryDirectory() as tmp:
-        files = {k: os.path.join(tmp, f) for k, f in (("lattice", "lattice.dump"), ("bonds", "bonds.txt"),
-                                                        ("kinkfile", "kink.inc"), ("pathfile", "path.json"),
-                                                        ("series", "series.txt"), ("result", "result.json"),
-                                                        ("ruptures", "ruptures.txt"))}
-        cmd = [launcher, "-in", "in.biaxial", "-log", "none", "-screen", "none", "-var", "solver", "quasistatic",
-               "-var", "Ld", str(Ld), "-var", "phi", phi, "-var", "pairs", "track", "-var", "tip_integral", integral]
-        for k, f in files.items():
-            cmd += ["-var", k, f]
-        env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-        subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "biaxial"), check=True, capture_output=True, env=env)
-        with open(files["result"]) as f:
-            r = json.loads(f.read().strip().splitlines()[-1])
+        r = biaxial_lattice_path.run_deck(launcher, Ld, phi, tmp, (("tip_integral", integral),))[0]
     return {"Ld": Ld, "phi": phi, "integral": integral, "kink1_deg": r["kink1_deg"], "kink2_deg": r["kink2_deg"]}
 
 
@@ -103,7 +85,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
     args = ap.parse_args()
-    import test_kinked_tip as t
+    t = test_kinked_tip
     res = {"kfield": [], "biaxial": []}
     with tempfile.TemporaryDirectory() as tmp:
         for branch in (1, 3):

@@ -26,10 +26,8 @@ import subprocess
 import sys
 import tempfile
 
-lmp, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-deck = os.path.join(src, "tests", "decks", "in.kinked_tip")
-failures = []
 DOMAINS = ((1.5, 4.5), (2, 6), (3, 9))
+failures = []
 
 
 def check(ok, what):
@@ -60,7 +58,7 @@ def pieces(theta_deg, branch):
                      for a, b in zip(cuts[:-1], cuts[1:])) + "\n"
 
 
-def k_eq(d, theta, branch, integral, rin=2, rout=6):
+def k_eq(lmp, deck, d, theta, branch, integral, rin=2, rout=6):
     inc = os.path.join(d, f"p{theta}_{branch}.inc")
     with open(inc, "w") as f:
         f.write(pieces(theta, branch))
@@ -87,28 +85,35 @@ def first_order(theta_deg):
     return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
 
 
-with tempfile.TemporaryDirectory() as d:
-    for branch in (3, 1):
-        ext = k_eq(d, 1e-4, branch, "kinked")
-        if ext is None:
-            continue
-        print(f"straight extension by {branch} d: K_eq {ext:.5f}")
-        for theta in (40, 60):
-            want = ext * first_order(theta)
-            domains = DOMAINS if branch == 3 else ((2, 6),)
-            got = [k_eq(d, theta, branch, "kinked", *dom) for dom in domains]
-            straight = [k_eq(d, theta, branch, "straight", *dom) for dom in domains]
-            if None in got:
+def main():
+    lmp, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    deck = os.path.join(src, "tests", "decks", "in.kinked_tip")
+    with tempfile.TemporaryDirectory() as d:
+        for branch in (3, 1):
+            ext = k_eq(lmp, deck, d, 1e-4, branch, "kinked")
+            if ext is None:
                 continue
-            for dom, g in zip(domains, got):
-                check(abs(g / want - 1) < 0.02, f"theta {theta} b {branch} domain {dom[0]}-{dom[1]}: K_eq {g:.5f}, "
-                                                f"first order {want:.5f} ({100 * (g / want - 1):+.2f}%)")
-            if len(got) > 1:
-                spread = max(got) / min(got) - 1
-                check(spread < 0.015, f"theta {theta} b {branch}: K_eq over the domains within {100 * spread:.2f}%")
-            if None not in straight:
-                print(f"      (tip_integral straight: {', '.join(f'{s:.5f}' for s in straight)}; "
-                      f"{100 * (max(straight) / want - 1):+.1f}% at most)")
-if failures:
-    print(f"{len(failures)} check(s) failed")
-    sys.exit(1)
+            print(f"straight extension by {branch} d: K_eq {ext:.5f}")
+            for theta in (40, 60):
+                want = ext * first_order(theta)
+                domains = DOMAINS if branch == 3 else ((2, 6),)
+                got = [k_eq(lmp, deck, d, theta, branch, "kinked", *dom) for dom in domains]
+                straight = [k_eq(lmp, deck, d, theta, branch, "straight", *dom) for dom in domains]
+                if None in got:
+                    continue
+                for dom, g in zip(domains, got):
+                    check(abs(g / want - 1) < 0.02, f"theta {theta} b {branch} domain {dom[0]}-{dom[1]}: K_eq {g:.5f}, "
+                                                    f"first order {want:.5f} ({100 * (g / want - 1):+.2f}%)")
+                if len(got) > 1:
+                    spread = max(got) / min(got) - 1
+                    check(spread < 0.015, f"theta {theta} b {branch}: K_eq over the domains within {100 * spread:.2f}%")
+                if None not in straight:
+                    print(f"      (tip_integral straight: {', '.join(f'{s:.5f}' for s in straight)}; "
+                          f"{100 * (max(straight) / want - 1):+.1f}% at most)")
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()

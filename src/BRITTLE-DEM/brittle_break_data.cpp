@@ -47,6 +47,37 @@ bool starts_with(const char *line, const char *word)
   return std::strncmp(line, word, n) == 0 && (line[n] == ' ' || line[n] == '\t' || line[n] == '\0');
 }
 
+// "HEADER N": how many WORD lines follow
+bigint line_count(const char *line, const char *header, Error *error, const char *section)
+{
+  double n = -1.0;
+  if (!numbers_after(line, &n, 1) || n < 0.0 || n != (double) (bigint) n)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not '{} N'", utils::trim(line),
+               section, header);
+  return (bigint) n;
+}
+
+// "WORD A B l0 l1 l2 l3", one of the 'count' after a "HEADER N" line (count < 0: none came)
+void tip_line(const char *line, const char *word, const char *header, bigint count, std::vector<double> &to,
+              Error *error, const char *section)
+{
+  double v[6];
+  if (count < 0 || !numbers_after(line, v, 6) || v[0] < 1.0 || v[1] < 1.0 || (bigint) to.size() / 6 >= count)
+    error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not '{} A B l0 l1 l2 l3' after a "
+                      "'{} N' line (N of them)",
+               utils::trim(line), section, word, header);
+  to.insert(to.end(), v, v + 6);
+}
+
+// "HEADER N" and N lines "WORD A B l0 l1 l2 l3"
+void write_tip_lines(FILE *fp, const char *header, const char *word, const std::vector<double> &v)
+{
+  fmt::print(fp, "{} {}\n", header, v.size() / 6);
+  for (size_t q = 0; q < v.size(); q += 6)
+    fmt::print(fp, "{} {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", word, (tagint) v[q], (tagint) v[q + 1], v[q + 2],
+               v[q + 3], v[q + 4], v[q + 5]);
+}
+
 }    // namespace
 
 void BrittleBreakData::capture(Modify *modify, const BrittleTipLines &precrack)
@@ -99,19 +130,9 @@ int BrittleBreakData::pack(int i, double id, double **buf) const
 
 void BrittleBreakData::write_global(FILE *fp) const
 {
-  if (track) {
-    fmt::print(fp, "track {}\n", lines.size() / 6);
-    for (size_t q = 0; q < lines.size(); q += 6)
-      fmt::print(fp, "tipline {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", (tagint) lines[q], (tagint) lines[q + 1],
-                 lines[q + 2], lines[q + 3], lines[q + 4], lines[q + 5]);
-  }
+  if (track) write_tip_lines(fp, "track", "tipline", lines);
   if (crossing) fmt::print(fp, "crossing {}\n", last_check);
-  if (!pretips.empty()) {
-    fmt::print(fp, "pretips {}\n", pretips.size() / 6);
-    for (size_t q = 0; q < pretips.size(); q += 6)
-      fmt::print(fp, "pretip {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", (tagint) pretips[q], (tagint) pretips[q + 1],
-                 pretips[q + 2], pretips[q + 3], pretips[q + 4], pretips[q + 5]);
-  }
+  if (!pretips.empty()) write_tip_lines(fp, "pretips", "pretip", pretips);
 }
 
 void BrittleBreakData::write_row(FILE *fp, tagint id, int kind, const double *v)
@@ -140,42 +161,22 @@ void BrittleBreakData::reset()
 bool BrittleBreakData::read_global(const char *line, Error *error, const char *section)
 {
   if (starts_with(line, "track")) {
-    double n = -1.0;
-    if (!numbers_after(line, &n, 1) || n < 0.0 || n != (double) (bigint) n)
-      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'track N'",
-                 utils::trim(line), section);
     file_track = true;
-    file_lines = (bigint) n;
+    file_lines = line_count(line, "track", error, section);
     read_lines.clear();
     return true;
   }
   if (starts_with(line, "tipline")) {
-    double v[6];
-    if (!file_track || !numbers_after(line, v, 6) || v[0] < 1.0 || v[1] < 1.0 ||
-        (bigint) read_lines.size() / 6 >= file_lines)
-      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'tipline A B l0 "
-                        "l1 l2 l3' after a 'track N' line (N of them)",
-                 utils::trim(line), section);
-    read_lines.insert(read_lines.end(), v, v + 6);
+    tip_line(line, "tipline", "track", file_track ? file_lines : -1, read_lines, error, section);
     return true;
   }
   if (starts_with(line, "pretips")) {
-    double n = -1.0;
-    if (!numbers_after(line, &n, 1) || n < 0.0 || n != (double) (bigint) n)
-      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'pretips N'",
-                 utils::trim(line), section);
-    file_pretips = (bigint) n;
+    file_pretips = line_count(line, "pretips", error, section);
     read_pretips.clear();
     return true;
   }
   if (starts_with(line, "pretip")) {
-    double v[6];
-    if (file_pretips < 0 || !numbers_after(line, v, 6) || v[0] < 1.0 || v[1] < 1.0 ||
-        (bigint) read_pretips.size() / 6 >= file_pretips)
-      error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'pretip A B l0 "
-                        "l1 l2 l3' after a 'pretips N' line (N of them)",
-                 utils::trim(line), section);
-    read_pretips.insert(read_pretips.end(), v, v + 6);
+    tip_line(line, "pretip", "pretips", file_pretips, read_pretips, error, section);
     return true;
   }
   if (starts_with(line, "crossing")) {
