@@ -11,9 +11,11 @@ by the first-order kink functions; doc/fix_brittle_break.rst).
   K_eq against the first-order kink functions (Cotterell and Rice) times the
   K of a straight extension by b (theta = 0), over three domains.
 - biaxial: examples/biaxial/in.biaxial under brittle/quasistatic, the kinks
-  over 0.05 L at both tips (MTS -70.5 deg), at the lattice angles k pi/24.
+  over 0.05 L at both tips (MTS -70.5 deg), at the lattice angles k pi/24;
+- beam: examples/beam/in.beam likewise (the orientation study's settings),
+  the kink over 0.15 L and the first rupture's load.
 
-    /usr/bin/python3 benchmarks/kinked_tips.py [--sizes 88 176] [--jobs 2]   # ~4 min
+    /usr/bin/python3 benchmarks/kinked_tips.py [--sizes 88 176] [--jobs 2]   # ~7 min
 
 Writes benchmarks/results/kinked_tips/{results.json,section.md} (REPORT.md's
 section "Kinked tips", through benchmarks/report.py).
@@ -31,6 +33,7 @@ sys.path.insert(0, os.path.join(ROOT, "tests"))
 import test_kinked_tip    # noqa: E402  (its branch pieces, deck runner and first-order kink functions)
 sys.path.insert(0, HERE)
 import biaxial_lattice_path    # noqa: E402  (its biaxial deck runner)
+import orientation    # noqa: E402  (its beam deck runner, the orientation study's settings)
 OUT = os.path.join(ROOT, "benchmarks", "results", "kinked_tips")
 ANGLES = ["0", "PI/24", "PI/12", "PI/8", "PI/6"]
 INTEGRALS = ["straight", "kinked"]
@@ -47,6 +50,12 @@ def biaxial(launcher, Ld, phi, integral):
     with tempfile.TemporaryDirectory() as tmp:
         r = biaxial_lattice_path.run_deck(launcher, Ld, phi, tmp, (("tip_integral", integral),))[0]
     return {"Ld": Ld, "phi": phi, "integral": integral, "kink1_deg": r["kink1_deg"], "kink2_deg": r["kink2_deg"]}
+
+
+def beam(launcher, Ld, phi, integral):
+    with tempfile.TemporaryDirectory() as tmp:
+        r = orientation.run_one(launcher, "beam", Ld, phi, "track", tmp, {"tip_integral": integral})
+    return {"Ld": Ld, "phi": phi, "integral": integral, "kink_deg": r["kink_deg"], "ratio_first": r["ratio_first"]}
 
 
 def section(res):
@@ -75,6 +84,18 @@ def section(res):
             n = sum(abs(b[k] - MTS_KINK) <= 5.0 for b in row for k in ("kink1_deg", "kink2_deg"))
             out.append(f"| {integral} | {Ld} | " + " | ".join(f"{b['kink1_deg']:.1f} / {b['kink2_deg']:.1f}" for b in row)
                        + f" | {n}/{2 * len(row)} |")
+    if res.get("beam"):
+        out += ["", "The beam (examples/beam, brittle/quasistatic, the orientation study's settings): the kink over 0.15 L "
+                "in degrees (MODEL.md 5.2's -41.4; the FE solution of the deck's geometry -32.3 to -33.7, "
+                "`benchmarks/beam_fe.py`), then (the first rupture's P/P_ref).", "",
+                "| integral | L/d | " + " | ".join(f"phi = {a}" for a in ANGLES) + " |",
+                "|---|---|" + "---|" * len(ANGLES)]
+        for integral in INTEGRALS:
+            for Ld in sorted({b["Ld"] for b in res["beam"]}):
+                row = sorted((b for b in res["beam"] if b["integral"] == integral and b["Ld"] == Ld),
+                             key=lambda b: ANGLES.index(b["phi"]))
+                out.append(f"| {integral} | {Ld} | " + " | ".join(f"{b['kink_deg']:.1f} ({b['ratio_first']:.3f})" for b in row)
+                           + " |")
     out += ["", "Raw results: [`benchmarks/results/kinked_tips/results.json`](benchmarks/results/kinked_tips/results.json)."]
     return out
 
@@ -103,6 +124,13 @@ def main():
             print(f"biaxial L/d {r['Ld']} phi {r['phi']} {r['integral']}: {r['kink1_deg']:.1f} / {r['kink2_deg']:.1f}",
                   flush=True)
             res["biaxial"].append(r)
+    res["beam"] = []
+    cases = [(Ld, phi, integral) for Ld in args.sizes for phi in ANGLES for integral in INTEGRALS]
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+        for r in pool.map(lambda c: beam(args.launcher, *c), cases):
+            print(f"beam L/d {r['Ld']} phi {r['phi']} {r['integral']}: kink {r['kink_deg']:.1f}, "
+                  f"first {r['ratio_first']:.4f}", flush=True)
+            res["beam"].append(r)
     os.makedirs(OUT, exist_ok=True)
     with open(os.path.join(OUT, "results.json"), "w") as f:
         json.dump(res, f, indent=1)

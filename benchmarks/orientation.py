@@ -88,13 +88,13 @@ def deck_vars(scene, Ld, phi, pairs, tmp):
     return v
 
 
-def run_one(launcher, scene, Ld, phi, pairs, workdir):
+def run_one(launcher, scene, Ld, phi, pairs, workdir, extra=None):
     tmp = tempfile.mkdtemp(dir=workdir)
     result = os.path.join(tmp, "result.json")
     ruptures = os.path.join(tmp, "ruptures.txt")
     deck = private_deck(DECKS[scene], workdir)
     v = deck_vars(scene, Ld, phi, pairs, tmp)
-    v.update(result=result, ruptures=ruptures)
+    v.update(result=result, ruptures=ruptures, **(extra or {}))
     cmd = [launcher, "-in", deck, "-log", os.path.join(tmp, "log.lammps"), "-screen", "none"]
     for name, value in v.items():
         cmd += ["-var", name, str(value)]

@@ -133,7 +133,8 @@ def section(rows):
     L = ["", "## Pairs track in a run", "",
          "fix brittle/break `pairs track` in a dynamic run against the exact quasi-static solver on the same "
          "deck (`/usr/bin/python3 benchmarks/track_dynamics.py --sizes 22 44 --angles 0 PI/12 PI/6 0.3 "
-         "--scenes mt` and `... --angles 0 PI/6 --scenes beam`; the panel loaded over 40 wave transits, the "
+         "--scenes mt`, `... --sizes 22 --angles 0 PI/6 --scenes beam` and `... --protocol hold` for the "
+         "beam cases marked hold; the panel loaded over 40 wave transits, the "
          "beam over 160). *first*: the load at the first rupture (panel Sigma sqrt(L)/K_IC, beam P/P_ref), "
          "run against exact; *same order*: the exact solver's ruptures that the run breaks in the same order "
          "along each front (an MT panel's two fronts, each until it comes within 2 d of its free side); "
@@ -160,7 +161,10 @@ def section(rows):
           "the load point stops at the first rupture and each check breaks the most loaded bond after the "
           "beam has come to rest. In a linear lattice the most loaded bond does not depend on the load, so "
           "the run follows the exact growth although that growth's load falls from rupture to rupture; its "
-          "first rupture's load is P / (K_tt/K_IC) at the check that found it.", "",
+          "first rupture's load is P / (K_tt/K_IC) at the check that found it. Where a tip's two exits are "
+          "nearly tied, the run's K (the beam at rest to a residual, not exactly) can pick the other: the "
+          "beam at L/d 44, phi PI/6 follows the exact growth for 7 ruptures, then takes the neighbouring exit "
+          "of the same tip triangle (2712-2824 against 2711-2824).", "",
           f"Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
           "the rupture files of both solvers per case beside it."]
     return L
