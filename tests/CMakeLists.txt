@@ -448,7 +448,7 @@ endif()
 # pairs track's tip_integral kinked against the first-order kink functions
 if(python_found)
   add_test(NAME tip_integral_kinked
-    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_kinked_tip.py ${LMP} ${CMAKE_SOURCE_DIR})
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_kinked_tip.py ${LMP} ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(tip_integral_kinked PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 # a pre-crack's tip lines (brittle/crack, for pairs track): the exact ends,

@@ -16,8 +16,11 @@ at the first rupture (brittle/quasistatic)
   functions): within 2% of the first-order value.
 tip_integral straight, for contrast, is printed, not checked (it drifts by
 6.5% over the domains at 60 deg, b = 3, and reads up to 17% high).
+With MPIEXEC: the beam deck (L/d 22, hold protocol) under tip_integral
+kinked breaks the same bonds (by midpoint) at the same steps with the same K
+on 1 and 2 ranks.
 
-    test_kinked_tip.py LAUNCHER SOURCE_DIR
+    test_kinked_tip.py LAUNCHER SOURCE_DIR [MPIEXEC]
 """
 import math
 import os
@@ -85,6 +88,30 @@ def first_order(theta_deg):
     return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
 
 
+def beam_on_two_ranks(lmp, src, mpiexec):
+    """the beam under tip_integral kinked: the same ruptures on 1 and 2 ranks (atom IDs differ:
+    create_atoms numbers them by rank), by step, midpoint and K"""
+    records = {}
+    with tempfile.TemporaryDirectory() as d:
+        for np_ in (1, 2):
+            rup = os.path.join(d, f"r{np_}.txt")
+            cmd = [lmp, "-in", "in.beam", "-log", "none", "-screen", "none", "-var", "Ld", "22", "-var", "pairs", "track",
+                   "-var", "tip_integral", "kinked", "-var", "hold", "1", "-var", "rule", "worst", "-var", "every", "2000",
+                   "-var", "ruptures", rup, "-var", "result", os.path.join(d, "r.json"), "-var", "dump", "no",
+                   "-var", "kinktool", "no"]
+            if np_ > 1:
+                cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
+            p = subprocess.run(cmd, cwd=os.path.join(src, "examples", "beam"), capture_output=True, text=True)
+            if p.returncode != 0:
+                check(False, f"{' '.join(cmd)}: exit {p.returncode}\n{p.stdout[-1500:]}")
+                return
+            with open(rup) as f:
+                records[np_] = [(w[0], w[3], w[4], w[5]) for w in (l.split() for l in f) if w and not w[0].startswith("#")]
+    same = records[1] == records[2] and len(records[1]) > 5
+    check(same, f"beam L/d 22 under tip_integral kinked: {len(records[1])} ruptures on 1 rank, {len(records[2])} on 2, "
+                f"{'the same' if same else 'not the same'} steps, midpoints and K")
+
+
 def main():
     lmp, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     deck = os.path.join(src, "tests", "decks", "in.kinked_tip")
@@ -110,6 +137,8 @@ def main():
                 if None not in straight:
                     print(f"      (tip_integral straight: {', '.join(f'{s:.5f}' for s in straight)}; "
                           f"{100 * (max(straight) / want - 1):+.1f}% at most)")
+    if len(sys.argv) > 3:
+        beam_on_two_ranks(lmp, src, sys.argv[3])
     if failures:
         print(f"{len(failures)} check(s) failed")
         sys.exit(1)
