@@ -45,6 +45,7 @@ const double FREE = std::numeric_limits<double>::quiet_NaN();
 constexpr double UNLOADED = 1e-8;       // |dn|, |dt| of an unloaded bond, in units of l0
 constexpr double SEPARATED = 1e-10;     // the measured load at unit load against its first value
 constexpr int PACK = 14;                // doubles per rupture in a broadcast
+constexpr int TIP_AT = 9;               // where a rupture's tip flag and ideal line start in it
 constexpr int HEAD = 10;                // doubles per atom before its bonds, in the gather
 
 double numeric_or_null(const char *file, int line, const char *text, LAMMPS *lmp)
@@ -639,7 +640,8 @@ void BrittleQuasistatic::command(int narg, char **arg)
     update->ntimestep++;
     fix->break_bonds(breaks);
     for (int q = 0; q < npacked; q += PACK)
-      if (packed[q + 9] != 0.0) fix->keep_tip_line((tagint) packed[q], (tagint) packed[q + 1], &packed[q + 10]);
+      if (packed[q + TIP_AT] != 0.0)
+        fix->keep_tip_line((tagint) packed[q], (tagint) packed[q + 1], &packed[q + TIP_AT + 1]);
     frame_due = dump_every > 0 && (t.events % dump_every == 0 || status == LAST);
     if (comm->me == 0 && print_every > 0 && (t.events % print_every == 0 || t.events == 1))
       utils::logmesg(lmp,

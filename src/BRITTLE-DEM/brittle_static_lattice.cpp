@@ -103,10 +103,10 @@ void BrittleStaticLattice::keep_tip_lines(const BrittleTipLines &lines)
 {
   if (!tracker || lines.empty()) return;
   for (size_t b = 0; b < link.size(); b++) {
-    const Link &l = link[b];
-    const BrittleTipLines::Line *v = lines.find(disk[l.a].tag, disk[l.b].tag);
+    const BrittleTipLines::Line *v = lines.find(disk[link[b].a].tag, disk[link[b].b].tag);
     if (!v) continue;
-    const double mx = 0.5 * (disk[l.a].x + disk[l.b].x), my = 0.5 * (disk[l.a].y + disk[l.b].y);
+    double mx, my;
+    midpoint((int) b, mx, my);
     tracker->store((int) b, {mx + (*v)[0], my + (*v)[1], (*v)[2], (*v)[3]});
   }
 }
@@ -115,10 +115,17 @@ bool BrittleStaticLattice::advance_line(int b, BrittleTipLines::Line &line) cons
 {
   const auto a = advancing.find(b);
   if (a == advancing.end()) return false;
-  const Link &l = link[b];
-  const double mx = 0.5 * (disk[l.a].x + disk[l.b].x), my = 0.5 * (disk[l.a].y + disk[l.b].y);
+  double mx, my;
+  midpoint(b, mx, my);
   line = {a->second.px - mx, a->second.py - my, a->second.tx, a->second.ty};
   return true;
+}
+
+void BrittleStaticLattice::midpoint(int b, double &mx, double &my) const
+{
+  const Link &l = link[b];
+  mx = 0.5 * (disk[l.a].x + disk[l.b].x);
+  my = 0.5 * (disk[l.a].y + disk[l.b].y);
 }
 
 double BrittleStaticLattice::released_unit(int b) const

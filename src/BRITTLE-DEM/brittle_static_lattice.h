@@ -101,6 +101,8 @@ class BrittleStaticLattice {
 
   double line_dn(int b) const;
   double line_dt(int b) const;
+  // bond b's midpoint at rest, where a tip line's point is measured from
+  void midpoint(int b, double &mx, double &my) const;
 };
 
 }    // namespace LAMMPS_NS

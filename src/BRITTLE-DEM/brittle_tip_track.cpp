@@ -134,7 +134,7 @@ void BrittleTipTrack::build()
   const tagint *tag = atom->tag;
   for (int b = 0; b < (int) links.size(); b++) {
     const tagint ta = tag[links[b].i], tb = tag[links[b].j];
-    link_of.insert({std::make_pair(std::min(ta, tb), std::max(ta, tb)), b});
+    link_of.insert({BrittleTipLines::key(ta, tb), b});
   }
   tracker.reset(new CrackTracker(xy, ends));
   for (const auto &l : lines.all()) {
