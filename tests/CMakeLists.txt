@@ -186,6 +186,14 @@ bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" 
 bad_input(break_timing "-var;fixbreak;fix b all brittle/break 1 kic 1 timing soon" "ERROR: Fix brittle/break: timing must be auto, crossing or check, got soon")
 bad_input(break_timing_worst "-var;fixbreak;fix b all brittle/break 1 kic 1 rule worst timing crossing"
   "ERROR: Fix brittle/break: timing crossing needs rule all \\(rule worst breaks one bond per check, however long ago the others crossed K_IC\\): use timing check")
+# skip auto, the default: skips where the bound applies (pairs intact or tip,
+# the only fix brittle/break), and runs every check elsewhere, without error
+bad_input(break_skip_auto_skips "-var;fixbreak;fix b all brittle/break 1 kic 1;-var;steps;20"
+  "skip left out 19 checks so far.*bad_input: no error")
+bad_input(break_skip_auto_track "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track;-var;steps;20" "bad_input: no error")
+bad_input(break_skip_auto_two_fixes "-var;fixbreak;fix b all brittle/break 1 kic 1;-var;cmd;fix c all brittle/break 2 kic 1;-var;steps;20"
+  "bad_input: no error")
+set_tests_properties(bad_input_break_skip_auto_track bad_input_break_skip_auto_two_fixes PROPERTIES FAIL_REGULAR_EXPRESSION "skip left out")
 bad_input(break_lattice_factor "-var;fixbreak;fix b all brittle/break 1 kic 1 lattice_factor 3" "ERROR: Fix brittle/break: lattice_factor 3 must be none, auto or a value in \\(0, 2\\]")
 
 # lattices the criterion cannot serve are named at setup (issue 13, item 11)

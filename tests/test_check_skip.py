@@ -120,7 +120,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
 # bad values stop with a message naming them
 with tempfile.TemporaryDirectory() as tmp:
-    for args, want in ((["-var", "skip", "maybe"], "skip must be yes or no, got maybe"),
+    for args, want in ((["-var", "skip", "maybe"], "skip must be auto, yes or no, got maybe"),
                        (["-var", "skip", "yes", "-var", "pairs", "track"], "skip yes needs pairs intact or tip")):
         run = subprocess.run([lmp, "-in", "in.panel", "-log", "none", "-var", "Ld", "11"] + args,
                              cwd=os.path.join(ex, "tension-panel"), capture_output=True, text=True)

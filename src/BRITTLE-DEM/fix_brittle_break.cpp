@@ -86,13 +86,13 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
        [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [tip_integral straight|kinked]
        [timing auto|crossing|check]
-       [skip no|yes] [file FILE] [file/mode auto|new|continue]
+       [skip auto|no|yes] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
 
 FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kic(nullptr), kic_eff(nullptr), factor_value(0.0), rule(ALL), contact(1), pairs(PairSet::TIP),
     timing(TIMING_UNSET), file_mode(FILE_AUTO), restarted(false), lattice_checked(false), record(nullptr), bond(nullptr),
-    peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), skip(0), skip_ready(false), change_weight(1.0), checks_skipped(0), ratios_step(-1), decided_step(-1),
+    peratom(nullptr), reference(nullptr), reference_set(false), last_ratios(nullptr), last_check(-1), skip_keyword(SKIP_AUTO), skip(0), skip_ready(false), change_weight(1.0), checks_skipped(0), ratios_step(-1), decided_step(-1),
     released_total(0.0), released_before(0.0), break_step(-1)
 {
   if (narg < 6)
@@ -190,7 +190,10 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "skip") {
       need(1);
-      skip = yes_no();
+      if (strcmp(arg[iarg + 1], "auto") == 0) skip_keyword = SKIP_AUTO;
+      else if (strcmp(arg[iarg + 1], "yes") == 0) skip_keyword = SKIP_YES;
+      else if (strcmp(arg[iarg + 1], "no") == 0) skip_keyword = SKIP_NO;
+      else BrittleHost::all(error, FLERR, "Fix brittle/break: skip must be auto, yes or no, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "file") {
       need(1);
@@ -219,9 +222,12 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
                       "check, however long ago the others crossed K_IC): use timing check");
 
   // skip's bound reads the pairs of intact bonds (brittle_check_skip.h)
-  if (skip && (pairs == PairSet::ANY || pairs == PairSet::TRACK))
+  const bool skip_applies = pairs != PairSet::ANY && pairs != PairSet::TRACK;
+  if (skip_keyword == SKIP_YES && !skip_applies)
     error->all(FLERR, "Fix brittle/break: skip yes needs pairs intact or tip (the bound that proves a check "
                       "finds nothing holds for the pairs of intact bonds and the tip pairs that read them)");
+  // auto: so far as this fix alone decides (init settles the rest)
+  skip = skip_keyword == SKIP_YES || (skip_keyword == SKIP_AUTO && skip_applies);
   if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
   size_vector = 6;
@@ -267,6 +273,13 @@ void FixBrittleBreak::init()
   bond = BondBrittle::of(lmp);
   if (!bond) error->all(FLERR, "Fix brittle/break requires bond_style brittle");
   bond->request_samples(nevery);    // the criterion reads the bonds of the force computation of its steps
+  // skip auto: the bound holds for the pairs of intact bonds and tip pairs
+  // (as yes), and skips where no other fix brittle/break checks these bonds
+  if (skip_keyword == SKIP_AUTO) {
+    int breaking = 0;
+    for (int f = 0; f < modify->nfix; f++) breaking += dynamic_cast<FixBrittleBreak *>(modify->fix[f]) != nullptr;
+    skip = pairs != PairSet::ANY && pairs != PairSet::TRACK && breaking == 1;
+  }
   if (skip) {
     // the bond style keeps one reference of the bonds' changes: one skipping fix
     for (int f = 0; f < modify->nfix; f++) {
@@ -369,6 +382,7 @@ void FixBrittleBreak::setup(int)
   }
   // skip's ratios of a skipped step (timing crossing) come from the bond's
   // samples of the step before: they must be this fix's steps
+  if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery) && skip_keyword == SKIP_AUTO) skip = 0;
   if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery))
     error->all(FLERR, "Fix brittle/break: skip yes with timing crossing needs the bonds sampled at this fix's "
                       "steps only, but another fix brittle/break checks at another interval: give them the "

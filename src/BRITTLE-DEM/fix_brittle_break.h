@@ -2,7 +2,7 @@
    BRITTLE-DEM: fix brittle/break, the stress-intensity criterion of
    adjacent contacts (MODEL.md section 3) and bond rupture. Every N steps,
    every pair of adjacent intact bonds of every disk gives K_tt; where
-   K_tt >= K_IC the more tensioned bond of the pair breaks. With skip yes
+   K_tt >= K_IC the more tensioned bond of the pair breaks. With skip (auto)
    a check that provably finds nothing is left out (brittle_check_skip.h).
 ------------------------------------------------------------------------- */
 
@@ -143,7 +143,9 @@ class FixBrittleBreak : public Fix {
   bigint last_check;
   double stats[6];       // intact, broken, broken in the last check, max K_tt/K_IC, released, checks skipped
   // keyword skip (brittle_check_skip.h): the bound of the last check, once there is one
-  int skip;
+  enum SkipKeyword { SKIP_NO, SKIP_YES, SKIP_AUTO };
+  int skip_keyword;
+  int skip;    // whether this run skips: yes, or auto where the bound applies (init, setup)
   bool skip_ready;
   BrittleDEM::CheckBound skip_bound;
   double change_weight;    // the c of the bound's measure of change
