@@ -125,7 +125,8 @@ rm -f "$mk"
 # copied only when they changed, so that make compiles only those again.
 stage=$(mktemp -d)
 cp "$here"/src/BRITTLE-DEM/*.h "$here"/src/BRITTLE-DEM/*.cpp "$stage"/
-rm -f "$stage"/fix_brittle_state.h "$stage"/fix_brittle_state.cpp "$stage"/brittle_break_data.h "$stage"/brittle_break_data.cpp
+rm -f "$stage"/fix_brittle_state.h "$stage"/fix_brittle_state.cpp "$stage"/brittle_break_data.h "$stage"/brittle_break_data.cpp \
+  "$stage"/brittle_energy_data.h "$stage"/brittle_energy_data.cpp
 cp "$here"/src/BRITTLE-DEM/liggghts/*.h "$here"/src/BRITTLE-DEM/liggghts/*.cpp "$stage"/
 # LIGGGHTS makes computes with (LAMMPS *, int &iarg, int narg, char **):
 # register the package's computes through BrittleHost::ComputeStyleOf

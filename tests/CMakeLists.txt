@@ -471,7 +471,7 @@ add_test(NAME data_file_needs_fix_keyword
   COMMAND ${LMP} -log none -in ${DECKS}/in.old_rows -var data ${CMAKE_CURRENT_SOURCE_DIR}/data
           -var file old-rows.data -var rewrite yes)
 set_tests_properties(data_file_needs_fix_keyword PROPERTIES PASS_REGULAR_EXPRESSION
-  "ERROR: Unknown identifier in data file: 113 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
+  "ERROR: Unknown identifier in data file: 114 BRITTLE_BONDS lines, 6 slots per atom: read with 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
 # a damaged BRITTLE_BONDS section (sed expression applied to a data file of
 # the old-rows fixture written again): read_data stops naming the problem
 function(data_bad name edit regex)
@@ -490,12 +490,18 @@ data_bad(slot "s/^1 6 3 0 1 0/1 7 3 0 1 0/"
   "ERROR: Bond brittle: line '1 7 3 0 1 0' of the data file's BRITTLE_BONDS section names slot 7, beyond the 6 slots of its header line")
 data_bad(atom "s/^5 0 /123456 0 /"
   "ERROR: Bond brittle: atom ID 123456 in the data file's BRITTLE_BONDS section is not an atom of the data file")
-data_bad(count "s/^113 BRITTLE/112 BRITTLE/"
-  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: 112 lines for 6 slots per atom should describe 15 atoms with 7 lines each, but 16 atoms have lines \\(atom 16 has 6\\)")
+data_bad(count "s/^114 BRITTLE/113 BRITTLE/"
+  "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: 113 lines for 6 slots per atom should describe 15 atoms with 7 lines each, but 16 atoms have lines \\(atom 16 has 6\\)")
 data_bad(duplicate "s/^2 3 3 0 /5 3 3 0 /"
   "ERROR: Bond brittle: the data file's BRITTLE_BONDS section is incomplete or its header line wrong: .*\\(atom 5 has 8\\)")
-data_bad(header "s/^113 BRITTLE_BONDS lines, 6/113 BRITTLE_BONDS lines, six/"
-  "ERROR: Bond brittle: cannot read the data file's header line '113 BRITTLE_BONDS lines, six slots per atom")
+data_bad(header "s/^114 BRITTLE_BONDS lines, 6/114 BRITTLE_BONDS lines, six/"
+  "ERROR: Bond brittle: cannot read the data file's header line '114 BRITTLE_BONDS lines, six slots per atom")
+data_bad(dissipated "s/^dissipated .*/dissipated 1.5 2/"
+  "ERROR: Bond brittle: line 'dissipated 1.5 2' of the data file's BRITTLE_BONDS section is not 'dissipated D P STEP'")
+data_bad(released "s/^dissipated .*/released break/"
+  "ERROR: Bond brittle: line 'released break' of the data file's BRITTLE_BONDS section is not 'released FIX-ID R'")
+data_bad(boundary "s/^dissipated .*/boundary top 1 2 x 4/"
+  "ERROR: Bond brittle: line 'boundary top 1 2 x 4' of the data file's BRITTLE_BONDS section is not 'boundary FIX-ID W P RX RY'")
 data_bad(no_header "/BRITTLE_BONDS lines/d"
   "ERROR: Bond brittle: the data file has a BRITTLE_BONDS section, but read_data did not pass its header line to fix BRITTLE_STATE: use 'read_data FILE fix BRITTLE_STATE BRITTLE_BONDS BRITTLE_BONDS'")
 # pairs track's lines (written only under track) out of place or malformed

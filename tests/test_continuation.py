@@ -102,6 +102,17 @@ def state(path):
     return np.loadtxt(path, skiprows=9)
 
 
+# the final energy account against the unsplit run's, relative to the boundaries' work:
+# positions agree to 1e-12 d, an account that lost its sums before the split is off by O(1)
+ENERGY_BAR = 1e-9
+
+
+def energy(final):
+    """the deck's final account: scalar, dissipated, released, boundary work"""
+    with open(final + ".energy") as f:
+        return np.array([float(v) for v in f.read().split()])
+
+
 def units(a, b):
     """two records' K apart, in units of the last of its 10 printed digits"""
     x, y = float(a.split()[5]), float(b.split()[5])
@@ -169,6 +180,8 @@ with tempfile.TemporaryDirectory() as d:
             # what a change of decomposition alone does to this run (forces summed in
             # another order): a data file written on 2 ranks reorders the atoms as much
             control = np.abs(unsplit[2][:, 1:3] - unsplit[1][:, 1:3]).max() if ranks == 2 else 0.0
+            e_unsplit = {r: energy(os.path.join(d, f"ud{round(damp * 100)}n{r}_final")) for r in unsplit}
+            e_control = np.abs(e_unsplit[2] - e_unsplit[1]).max() / abs(e_unsplit[1][3]) if ranks == 2 else 0.0
             splits = [with_rupture, without]
             if crossing:    # the first check after the split breaks a bond: its crossing needs the last ratios
                 splits.append(with_rupture - 1)
@@ -214,5 +227,16 @@ with tempfile.TemporaryDirectory() as d:
                               f"(steps, atoms), K apart by at most {worst:.2f} of its last printed digit")
                     else:
                         check(same, f"   ... the rupture records after step {split} are the unsplit run's")
+                    # the energy account goes on: the dampers', ruptures' and boundaries' sums
+                    # before the split come back with the file (the scalar holds them too)
+                    e_got, e_want = energy(os.path.join(d, f"{out}_final")), energy(os.path.join(d, f"u{tag}_final"))
+                    gap = np.abs(e_got - e_want).max() / abs(e_want[3])
+                    # a data file written on 2 ranks: as for positions, what 1 against 2 ranks does
+                    e_bar = max(ENERGY_BAR, 2.0 * e_control) if via_data and (ranks, readers) != (1, 1) else ENERGY_BAR
+                    check(gap < e_bar and e_want[3] > 0 and (damp == 0.0 or e_want[1] > 0) and e_want[2] > 0,
+                          f"   ... its energy account (scalar, dissipated, released, work) ends within {gap:.1e} "
+                          f"of the unsplit run's, relative to the work {e_want[3]:.4g} (bar {e_bar:.1e}"
+                          + (f": twice the unsplit runs' 1 against 2 ranks, {e_control:.1e}" if e_bar > ENERGY_BAR else "")
+                          + ")")
 print(f"{'FAILED: ' + str(len(failures)) if failures else 'all passed'}")
 sys.exit(1 if failures else 0)

@@ -42,7 +42,7 @@ def read_data(path):
         t = line.split()
         if not t:
             continue
-        if t[0] in ("forces", "track", "tipline", "crossing", "pretips", "pretip") and sec == "BRITTLE_BONDS":
+        if t[0] in ("forces", "track", "tipline", "crossing", "pretips", "pretip", "dissipated", "released", "boundary") and sec == "BRITTLE_BONDS":
             continue    # the section's global lines (fix brittle/break's: brittle_break_data.h)
         if not re.match(r"^-?[0-9]", t[0]):
             sec = t[0]

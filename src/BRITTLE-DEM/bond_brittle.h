@@ -22,6 +22,7 @@ BondStyle(brittle,BondBrittle);
 #include "brittle_check_skip.h"
 #include "brittle_tip_lines.h"
 
+#include <array>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -161,6 +162,15 @@ class BondBrittle : public Bond {
   // power at the new ones (on every rank)
   void refresh_damper_power();
   double dissipated_energy() const { return dissipated; }
+  // the account as restart files keep it (data files, brittle_energy_data.h):
+  // dissipated, the dampers' power at the last booked step, that step
+  std::array<double, 3> dissipation_account() const { return {dissipated, damper_power, (double) booked_step}; }
+  void restore_dissipation(const std::array<double, 3> &a)
+  {
+    dissipated = a[0];
+    damper_power = a[1];
+    booked_step = (bigint) a[2];
+  }
   void start_dissipation();
   void book_dissipation();
 

@@ -5,6 +5,7 @@
 #include "fix_brittle_boundary.h"
 
 #include "fix_brittle_continue.h"
+#include "fix_brittle_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -80,8 +81,12 @@ void FixBrittleBoundary::setup(int)
                  "step ({}); at most 1 is possible (|v| dt <= r = {})",
                  id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,
                  update->dt, all);
-  // continuing a restart file with its forces (fix brittle/continue): the
-  // reaction and power are the checkpointed step's, as in the straight run
+  // a data file's account of this fix ID, at the first run after read_data
+  std::array<double, 4> account;
+  if (FixBrittleState *store = FixBrittleState::of(lmp))
+    if (store->take_boundary(id, account)) restore_account(account);
+  // continuing a restart (or data) file with its forces (fix brittle/continue):
+  // the reaction and power are the checkpointed step's, as in the straight run
   hold(false, !(restored && FixBrittleContinue::continues_restart(lmp)));
   restored = false;
 }
@@ -138,6 +143,15 @@ void FixBrittleBoundary::write_restart(FILE *fp)
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), 5, fp);
+}
+
+void FixBrittleBoundary::restore_account(const std::array<double, 4> &a)
+{
+  work_done = a[0];
+  power = a[1];
+  reaction[0] = a[2];
+  reaction[1] = a[3];
+  restored = true;
 }
 
 // the first format held work and power only; the second starts with a

@@ -20,6 +20,8 @@ FixStyle(brittle/boundary,FixBrittleBoundary);
 
 #include "fix.h"
 
+#include <array>
+
 namespace LAMMPS_NS {
 
 class FixBrittleBoundary : public Fix {
@@ -36,6 +38,9 @@ class FixBrittleBoundary : public Fix {
   void restart(char *) override;
 
   double work() const { return work_done; }
+  // work, power and reaction, as restart files keep them (data files, brittle_energy_data.h)
+  std::array<double, 4> account() const { return {work_done, power, reaction[0], reaction[1]}; }
+  void restore_account(const std::array<double, 4> &a);
 
  private:
   double velocity[2];

@@ -374,6 +374,10 @@ void FixBrittleBreak::setup(int)
     auto *store = ifix >= 0 ? dynamic_cast<FixBrittleState *>(modify->fix[ifix]) : nullptr;
     if (store) store->hand_over_break(this);
   }
+  // a data file's released energy for this fix ID, at the first run after read_data
+  double released_read;
+  if (FixBrittleState *store = FixBrittleState::of(lmp))
+    if (store->take_released(id, released_read)) restore_released(released_read);
   if (tips && !reference_set) set_reference();
   if (tips) {
     // a pre-crack's tips start from its ends (brittle/crack)
@@ -1001,7 +1005,7 @@ std::vector<FixBrittleBreak::LostLoads> FixBrittleBreak::lost_loads(const std::v
       const BondBrittle::DiskBond &d = *sampled;
       const double l0 = state.l0(k, s), l = l0 + d.dn;
       const double N = d.dn > 0.0 ? d.N : 0.0;
-      ends.push_back({q, end, k, l, l0, N, &d, contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T)});
+      ends.push_back({q, end, k, l, l0, N, d, contact_loads({l, d.ex, d.ey, 0.0, d.dn, d.dt}, l0, N, d.T)});
     }
   return ends;
 }
@@ -1015,7 +1019,7 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
   const std::vector<LostLoads> lost = lost_loads(breaks);
   auto entry_of = [](const LostLoads &e) { return (int) (2 * e.q + e.end); };
   for (const LostLoads &e : lost) {
-    const BondBrittle::DiskBond &d = *e.sample;
+    const BondBrittle::DiskBond &d = e.sample;
     const int k = e.k;
     mine[entry_of(e)] = half_dt * end_power(d.ex, d.ey, e.l, e.l0, e.N, d.T, v[k][0], v[k][1], omega[k][2]);
   }
@@ -1051,6 +1055,9 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
 void FixBrittleBreak::take_back_late_impulse(std::vector<Rupture> &breaks)
 {
   if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
+  // the dampers' trapezoid up to this step ends at the velocities the kick
+  // gave, whether fix BRITTLE/DISSIPATION comes before this fix or after it
+  bond->book_dissipation();
   // per owned disk, the impulse its late bonds' loads gave: taken back
   const std::vector<DiskLoads> impulses = summed_per_disk(
       lost_loads(breaks), [&](const LostLoads &e) { return -(breaks[e.q].late + 0.5 * update->dt); },

@@ -71,6 +71,13 @@ class FixBrittleBreak : public Fix {
   // The bond energy of a step is tallied before that step's check, so the
   // bonds broken at the current step are not yet counted as released.
   double released_energy() const;
+  // the account as restart files keep it (data files, brittle_energy_data.h)
+  double released_account() const { return released_total; }
+  void restore_released(double r)
+  {
+    released_total = r;
+    stats[4] = r;
+  }
   void write_restart(FILE *) override;
   void restart(char *) override;
 
@@ -186,7 +193,8 @@ class FixBrittleBreak : public Fix {
     size_t q;    // the bond's index in the list
     int end, k;  // 0: atom a, 1: atom b; its local index
     double l, l0, N;    // length, reference length, the normal force that goes
-    const BondBrittle::DiskBond *sample;
+    // a copy: sampled_bonds' views are a ring of 4, reused by later calls
+    BondBrittle::DiskBond sample;
     BrittleDEM::ContactLoads loads;
   };
   std::vector<LostLoads> lost_loads(const std::vector<Rupture> &breaks);

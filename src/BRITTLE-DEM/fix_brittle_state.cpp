@@ -91,6 +91,12 @@ std::string FixBrittleState::read_command()
   return fmt::format("read_data FILE fix {} {} {}", BrittleState::FIX_ID, SECTION, SECTION);
 }
 
+FixBrittleState *FixBrittleState::of(LAMMPS *lmp)
+{
+  const int ifix = lmp->modify->find_fix(BrittleState::FIX_ID);
+  return ifix >= 0 ? dynamic_cast<FixBrittleState *>(lmp->modify->fix[ifix]) : nullptr;
+}
+
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :
     FixPropertyAtom(lmp, narg, arg), announced_lines(-1), announced_slots(0), writes_forces(false),
     written_digest(0), file_has_forces(false), file_digest(0), lines_read(0)
@@ -148,7 +154,8 @@ bool FixBrittleState::ours(const char *keyword) const
 void FixBrittleState::write_data_header(FILE *fp, int)
 {
   break_data.capture(modify, precrack_tips());
-  const bigint extra = break_data.extra_lines(atom->natoms);
+  energy_data.capture(lmp);
+  const bigint extra = break_data.extra_lines(atom->natoms) + energy_data.extra_lines();
   fmt::print(fp, "{} {} lines, {} slots per atom: read with '{}'\n",
              1 + atom->natoms * (1 + slots()) + extra, SECTION, slots(), read_command());
 }
@@ -200,13 +207,15 @@ void FixBrittleState::read_data_section(char *keyword, int n, char *buf, tagint 
     char *next = std::strchr(buf, '\n');
     if (next) *next = '\0';
     if (std::strncmp(buf, "forces", 6) == 0) read_forces_line(buf);
-    else if (!break_data.read_global(buf, error, SECTION)) read_line(buf, id_offset, state);
+    else if (!break_data.read_global(buf, error, SECTION) && !energy_data.read_global(buf, error, SECTION))
+      read_line(buf, id_offset, state);
     buf = next ? next + 1 : buf + std::strlen(buf);
   }
   lines_read += n;
   if (lines_read == announced_lines) {
     check_complete();
     if (BondBrittle *bond = BondBrittle::of(lmp)) break_data.hand_over_precrack(bond->precrack_tips());
+    energy_data.hand_over_bond(lmp);
   }
   if (!mapped) {
     atom->map_delete();
@@ -283,7 +292,8 @@ void FixBrittleState::check_complete()
   MPI_Allreduce(&mine, &atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   tagint any[2];
   MPI_Allreduce(bad, any, 2, MPI_LMP_TAGINT, MPI_MAX, world);
-  const bigint global = 1 + break_data.global_lines_read();    // the forces line, fix brittle/break's
+  // the forces line, fix brittle/break's, the energy accounts
+  const bigint global = 1 + break_data.global_lines_read() + energy_data.global_lines_read();
   const bigint expected = (announced_lines - global) / want;
   if (any[0] || atoms != expected || (announced_lines - global) % want)
     error->all(FLERR, "Bond brittle: the data file's {} section is incomplete or its header "
@@ -314,6 +324,7 @@ void FixBrittleState::read_forces_line(char *line)
   // the section's first line: no fix brittle/break state unless its lines
   // follow (read_data reads the header twice, the sections once, so not there)
   break_data.reset();
+  energy_data.reset();
 }
 
 void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
@@ -340,6 +351,7 @@ void FixBrittleState::hand_over_forces(FixBrittleContinue *to)
 void FixBrittleState::write_data_section_size(int, int &nx, int &ny)
 {
   break_data.capture(modify, precrack_tips());
+  energy_data.capture(lmp);
   nx = atom->nlocal * (1 + slots() + break_data.rows_per_atom());
   ny = COLUMNS;
   // (every rank calls this) the forces of the last step, if they are the state's
@@ -382,8 +394,7 @@ void FixBrittleState::write_data_section_pack(int, double **buf)
 void FixBrittleState::write_data_section_keyword(int, FILE *fp)
 {
   fmt::print(fp,
-             "\n{} # forces yes|no [digest] | [track N | pretips N | tipline|pretip A B l0..l3 | "
-             "crossing STEP] | "
+             "\n{} # forces yes|no [digest] | [global lines: doc/bond_brittle.rst] | "
              "atom-ID 0 theta [fx fy fz tx ty tz] | [atom-ID -1 X Y | atom-ID -2|-3 (partner ratio)x4] | "
              "atom-ID slot partner-ID flags l0 a0 (slot 1-{})\n\n",
              SECTION, slots());
@@ -395,6 +406,7 @@ void FixBrittleState::write_data_section(int, FILE *fp, int n, double **buf, int
     if (writes_forces) fmt::print(fp, "forces yes {}\n", written_digest);
     else fmt::print(fp, "forces no\n");
     break_data.write_global(fp);
+    energy_data.write_global(fp);
   }
   for (int k = 0; k < n; k++) {
     const double *row = buf[k];

@@ -21,13 +21,15 @@
    the same half kick as the unsplit run. It carries fix brittle/break's
    pairs track and timing crossing state too, as restart files do
    (brittle_break_data.h), and bond style brittle's pre-crack tip lines
-   (brittle_tip_lines.h), which this fix's global restart data holds.
+   (brittle_tip_lines.h), which this fix's global restart data holds, and
+   the energy accounts of compute brittle/energy (brittle_energy_data.h).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_BRITTLE_STATE_H
 #define LMP_FIX_BRITTLE_STATE_H
 
 #include "brittle_break_data.h"
+#include "brittle_energy_data.h"
 #include "fix_property_atom.h"
 
 #include <array>
@@ -52,6 +54,8 @@ class FixBrittleState : public FixPropertyAtom {
   static std::string read_command();
 
   FixBrittleState(class LAMMPS *, int, char **);
+  // the lattice state's fix, if it exists
+  static FixBrittleState *of(class LAMMPS *);
 
   // (on every rank) give the forces read from a data file to fix
   // brittle/continue, once, if every owned atom has them
@@ -59,6 +63,9 @@ class FixBrittleState : public FixPropertyAtom {
   // (on every rank) give fix brittle/break its state read from a data file
   // (pairs track, timing crossing), once, if every owned atom has it
   void hand_over_break(class FixBrittleBreak *to) { break_data.hand_over(to, lmp); }
+  // (every rank) a fix's energy account read from a data file, by its ID, once
+  bool take_released(const char *fix_id, double &r) { return energy_data.take_released(fix_id, r); }
+  bool take_boundary(const char *fix_id, std::array<double, 4> &a) { return energy_data.take_boundary(fix_id, a); }
 
   void read_data_header(char *) override;
   bigint read_data_skip_lines(char *) override;
@@ -84,6 +91,7 @@ class FixBrittleState : public FixPropertyAtom {
   uint64_t file_digest;
   std::unordered_map<tagint, std::array<double, 6>> read_forces;
   BrittleBreakData break_data;    // fix brittle/break's part, written and read
+  BrittleEnergyData energy_data;  // the energy accounts, written and read
   // lines read of the announced ones, and per owned atom (each needs 1 + slots)
   bigint lines_read;
   std::unordered_map<tagint, int> lines_of_atom;

@@ -6,6 +6,8 @@
 
 #include "fix_brittle_state.h"
 
+#include "brittle_state.h"
+
 #include "atom.h"
 #include "brittle_host.h"
 #include "error.h"
@@ -33,6 +35,12 @@ void FixBrittleState::add(LAMMPS *lmp, const std::string &command)
 std::string FixBrittleState::read_command()
 {
   return "(none: in LIGGGHTS no data file carries the lattice state)";
+}
+
+FixBrittleState *FixBrittleState::of(LAMMPS *lmp)
+{
+  const int ifix = lmp->modify->find_fix(BrittleState::FIX_ID);
+  return ifix >= 0 ? dynamic_cast<FixBrittleState *>(lmp->modify->fix[ifix]) : nullptr;
 }
 
 FixBrittleState::FixBrittleState(LAMMPS *lmp, int narg, char **arg) :

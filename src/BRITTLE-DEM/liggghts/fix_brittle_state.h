@@ -21,6 +21,7 @@ FixStyle(BRITTLE/STATE,FixBrittleState)
 
 #include "fix.h"
 
+#include <array>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -43,9 +44,13 @@ class FixBrittleState : public Fix {
   int unpack_exchange(int, double *);
   double memory_usage();
 
-  // no data file carries forces in LIGGGHTS
+  static FixBrittleState *of(class LAMMPS *);
+
+  // no data file carries forces or energy accounts in LIGGGHTS
   void hand_over_forces(class FixBrittleContinue *) {}
   void hand_over_break(class FixBrittleBreak *) {}
+  bool take_released(const char *, double &) { return false; }
+  bool take_boundary(const char *, std::array<double, 4> &) { return false; }
 
   const std::string &array_name() const { return name; }
   int columns() const { return ncols; }
