@@ -59,9 +59,9 @@ def hole_deck(factor, perturb_seed, d, every=1, amplitude=1e-9, timing="check"):
         and " brittle/break 1 kic" in text
     text = re.sub(r"^brittle/timestep [0-9.]+", f"brittle/timestep {factor!r}", text, count=1, flags=re.M)
     text = text.replace(" brittle/break 1 kic", f" brittle/break {every} kic")
-    if timing != "check":
-        assert " file ruptures.txt" in text
-        text = text.replace(" file ruptures.txt", f" timing {timing} file ruptures.txt", 1)
+    # always named: the fix's default (auto) is crossing under rule all
+    assert " file ruptures.txt" in text
+    text = text.replace(" file ruptures.txt", f" timing {timing} file ruptures.txt", 1)
     if perturb_seed:
         # before the first run: the bonds take the displaced lattice as their reference
         text = text.replace("region top block", f"displace_atoms all random {amplitude * d!r} {amplitude * d!r} 0 "
