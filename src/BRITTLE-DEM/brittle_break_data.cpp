@@ -5,6 +5,8 @@
 
 #include "brittle_break_data.h"
 
+#include "brittle_data_line.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -19,33 +21,13 @@
 
 using namespace LAMMPS_NS;
 using BrittleDEM::CROSSING_COLUMNS;
+using BrittleDEM::numbers_after;
+using BrittleDEM::starts_with;
 
 namespace {
 
 constexpr int REFERENCE = -1, RATIOS_A = -2, RATIOS_B = -3;    // row kinds
 constexpr int HALF = CROSSING_COLUMNS / 2;                       // ratio values per row
-
-// the numbers after a line's first word, each read whole
-bool numbers_after(const char *line, double *v, int n)
-{
-  const char *p = line;
-  while (*p && !std::isspace((unsigned char) *p)) p++;
-  for (int k = 0; k < n; k++) {
-    char *end;
-    errno = 0;
-    v[k] = std::strtod(p, &end);
-    if (end == p || errno != 0) return false;
-    p = end;
-  }
-  while (std::isspace((unsigned char) *p)) p++;
-  return *p == '\0';
-}
-
-bool starts_with(const char *line, const char *word)
-{
-  const size_t n = std::strlen(word);
-  return std::strncmp(line, word, n) == 0 && (line[n] == ' ' || line[n] == '\t' || line[n] == '\0');
-}
 
 // "HEADER N": how many WORD lines follow
 bigint line_count(const char *line, const char *header, Error *error, const char *section)

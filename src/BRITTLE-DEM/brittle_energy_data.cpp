@@ -4,6 +4,8 @@
 
 #include "brittle_energy_data.h"
 
+#include "brittle_data_line.h"
+
 #include "bond_brittle.h"
 #include "error.h"
 #include "fix_brittle_boundary.h"
@@ -13,45 +15,10 @@
 #include "modify.h"
 #include "utils.h"
 
-#include <cctype>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-
 using namespace LAMMPS_NS;
-
-namespace {
-
-// "WORD [ID] v1 .. vn": the ID (if with_id) and n numbers, each read whole
-bool parse(const char *line, bool with_id, std::string &id, double *v, int n)
-{
-  const char *p = line;
-  while (*p && !std::isspace((unsigned char) *p)) p++;
-  if (with_id) {
-    while (std::isspace((unsigned char) *p)) p++;
-    const char *start = p;
-    while (*p && !std::isspace((unsigned char) *p)) p++;
-    if (p == start) return false;
-    id.assign(start, p);
-  }
-  for (int k = 0; k < n; k++) {
-    char *end;
-    errno = 0;
-    v[k] = std::strtod(p, &end);
-    if (end == p || errno != 0) return false;
-    p = end;
-  }
-  while (std::isspace((unsigned char) *p)) p++;
-  return *p == '\0';
-}
-
-bool starts_with(const char *line, const char *word)
-{
-  const size_t n = std::strlen(word);
-  return std::strncmp(line, word, n) == 0 && (line[n] == ' ' || line[n] == '\t' || line[n] == '\0');
-}
-
-}    // namespace
+using BrittleDEM::id_and_numbers;
+using BrittleDEM::numbers_after;
+using BrittleDEM::starts_with;
 
 void BrittleEnergyData::capture(LAMMPS *lmp)
 {
@@ -95,18 +62,18 @@ bool BrittleEnergyData::read_global(const char *line, Error *error, const char *
   std::string id;
   double v[4];
   if (starts_with(line, "dissipated")) {
-    if (!parse(line, false, id, v, 3) || v[2] != (double) (bigint) v[2])
+    if (!numbers_after(line, v, 3) || v[2] != (double) (bigint) v[2])
       error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'dissipated D P STEP'",
                  utils::trim(line), section);
     has_bond = true;
     bond = {v[0], v[1], v[2]};
   } else if (starts_with(line, "released")) {
-    if (!parse(line, true, id, v, 1))
+    if (!id_and_numbers(line, id, v, 1))
       error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'released FIX-ID R'",
                  utils::trim(line), section);
     released[id] = v[0];
   } else if (starts_with(line, "boundary")) {
-    if (!parse(line, true, id, v, 4))
+    if (!id_and_numbers(line, id, v, 4))
       error->all(FLERR, "Bond brittle: line '{}' of the data file's {} section is not 'boundary FIX-ID W P RX RY'",
                  utils::trim(line), section);
     boundary[id] = {v[0], v[1], v[2], v[3]};
