@@ -725,7 +725,7 @@ void BondBrittle::init_style()
   if (modify->find_fix(FixBrittleContinue::FIX_ID) < 0)
     BrittleHost::add_fix(modify, fmt::format("{} all BRITTLE/CONTINUE", FixBrittleContinue::FIX_ID));
   // the forces a data file carried go to it, at the first init after read_data
-  auto *store = dynamic_cast<FixBrittleState *>(modify->fix[modify->find_fix(BrittleState::FIX_ID)]);
+  FixBrittleState *store = FixBrittleState::of(lmp);
   auto *cont = dynamic_cast<FixBrittleContinue *>(modify->fix[modify->find_fix(FixBrittleContinue::FIX_ID)]);
   if (store && cont) store->hand_over_forces(cont);
   state.bind(lmp);

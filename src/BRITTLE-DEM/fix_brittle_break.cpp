@@ -222,12 +222,11 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
                       "check, however long ago the others crossed K_IC): use timing check");
 
   // skip's bound reads the pairs of intact bonds (brittle_check_skip.h)
-  const bool skip_applies = pairs != PairSet::ANY && pairs != PairSet::TRACK;
-  if (skip_keyword == SKIP_YES && !skip_applies)
+  if (skip_keyword == SKIP_YES && !skip_bound_applies())
     error->all(FLERR, "Fix brittle/break: skip yes needs pairs intact or tip (the bound that proves a check "
                       "finds nothing holds for the pairs of intact bonds and the tip pairs that read them)");
   // auto: so far as this fix alone decides (init settles the rest)
-  skip = skip_keyword == SKIP_YES || (skip_keyword == SKIP_AUTO && skip_applies);
+  skip = skip_keyword == SKIP_YES || (skip_keyword == SKIP_AUTO && skip_bound_applies());
   if (file && strcmp(file, "none") != 0) record_path = file;    // decks may pass -var through
   vector_flag = 1;
   size_vector = 6;
@@ -278,7 +277,7 @@ void FixBrittleBreak::init()
   if (skip_keyword == SKIP_AUTO) {
     int breaking = 0;
     for (int f = 0; f < modify->nfix; f++) breaking += dynamic_cast<FixBrittleBreak *>(modify->fix[f]) != nullptr;
-    skip = pairs != PairSet::ANY && pairs != PairSet::TRACK && breaking == 1;
+    skip = skip_bound_applies() && breaking == 1;
   }
   if (skip) {
     // the bond style keeps one reference of the bonds' changes: one skipping fix
@@ -368,16 +367,13 @@ void FixBrittleBreak::open_record()
 // outputs at the start of a run, without breaking
 void FixBrittleBreak::setup(int)
 {
-  // a data file's pairs track and timing crossing state, if it had them
-  if (!restarted && !(tips && reference_set)) {
-    const int ifix = modify->find_fix(BrittleState::FIX_ID);
-    auto *store = ifix >= 0 ? dynamic_cast<FixBrittleState *>(modify->fix[ifix]) : nullptr;
-    if (store) store->hand_over_break(this);
-  }
-  // a data file's released energy for this fix ID, at the first run after read_data
-  double released_read;
-  if (FixBrittleState *store = FixBrittleState::of(lmp))
+  if (FixBrittleState *store = FixBrittleState::of(lmp)) {
+    // a data file's pairs track and timing crossing state, if it had them
+    if (!restarted && !(tips && reference_set)) store->hand_over_break(this);
+    // its released energy for this fix ID, at the first run after read_data
+    double released_read;
     if (store->take_released(id, released_read)) restore_released(released_read);
+  }
   if (tips && !reference_set) set_reference();
   if (tips) {
     // a pre-crack's tips start from its ends (brittle/crack)
@@ -386,11 +382,13 @@ void FixBrittleBreak::setup(int)
   }
   // skip's ratios of a skipped step (timing crossing) come from the bond's
   // samples of the step before: they must be this fix's steps
-  if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery) && skip_keyword == SKIP_AUTO) skip = 0;
-  if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery))
-    error->all(FLERR, "Fix brittle/break: skip yes with timing crossing needs the bonds sampled at this fix's "
-                      "steps only, but another fix brittle/break checks at another interval: give them the "
-                      "same N, or use timing check");
+  if (skip && timing == AT_CROSSING && !bond->samples_only_every(nevery)) {
+    if (skip_keyword == SKIP_AUTO) skip = 0;
+    else
+      error->all(FLERR, "Fix brittle/break: skip yes with timing crossing needs the bonds sampled at this fix's "
+                        "steps only, but another fix brittle/break checks at another interval: give them the "
+                        "same N, or use timing check");
+  }
   skip_ready = false;    // until this check sets the bound
   check(Pass::SETUP);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then

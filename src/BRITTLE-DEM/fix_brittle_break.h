@@ -112,6 +112,8 @@ class FixBrittleBreak : public Fix {
   BrittleDEM::PairSet pair_set() const { return pairs; }
   bool keeps_contact() const { return contact; }
   bool skips_checks() const { return skip != 0; }
+  // skip's bound holds for the pairs of intact bonds and the tip pairs that read them
+  bool skip_bound_applies() const { return pairs != BrittleDEM::PairSet::ANY && pairs != BrittleDEM::PairSet::TRACK; }
   // break these bonds now (the same list on every rank): flags, records,
   // counters and released energy, as a check that found them would
   void break_bonds(const std::vector<Rupture> &breaks);
