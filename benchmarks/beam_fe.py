@@ -83,6 +83,32 @@ def _march(p0, p1, hfun, fixed_s=()):
     return p0[None, :] + s[:, None] * t[None, :]
 
 
+def attractor_rings(att, H, hmax, xa, xb, g_att):
+    """candidate nodes about each attractor (cx, cy, hs, extent) on the face y = cy of the
+    strip [0, H] within xa..xb: "stadium" rings about the segment |x - cx| <= extent, spacing
+    hs out to a distance extent, then graded by g_att; straight over the segment, quarter
+    circles at its ends. A list of ("att", points, spacing)."""
+    out = []
+    for cx, cy, hs, ext in att:
+        if not (xa - ext - 0.2 <= cx <= xb + ext + 0.2):
+            continue
+        sgn = 1.0 if cy < 0.5 * H else -1.0
+        r = 0.0
+        while r < 3.0:
+            s = hs + g_att * max(0.0, r - ext)
+            if s >= hmax:
+                break
+            r += s
+            n = max(1, int(math.ceil(0.5 * math.pi * r / s)))
+            th = 0.5 * math.pi * np.arange(0, n) / n
+            left = np.c_[cx - ext - r * np.cos(th), cy + sgn * r * np.sin(th)]
+            right = np.c_[cx + ext + r * np.cos(th), cy + sgn * r * np.sin(th)]
+            m = max(1, int(round(2 * ext / s)))
+            top = np.c_[cx - ext + 2 * ext * np.arange(0, m + 1) / m, np.full(m + 1, cy + sgn * r)]
+            out.append(("att", np.vstack([left, right, top]), s))
+    return out
+
+
 class Mesh:
     """T6 mesh of the rectangle [x0, x1] x [0, H] with an edge crack along
     x = xc from y = 0 to y = a (tip at (xc, a))."""
@@ -148,25 +174,7 @@ class Mesh:
                     th = th + math.pi
                 P = tip[None, :] + r * np.c_[np.cos(th), np.sin(th)]
                 cands.append(("tip", P, s))
-            for cx, cy, hs, ext in att:
-                if not (xa - ext - 0.2 <= cx <= xb + ext + 0.2):
-                    continue
-                sgn = 1.0 if cy < 0.5 * H else -1.0
-                # "stadium" rings about the segment |x - cx| <= ext of the face: spacing hs out to
-                # a distance ext, then graded; straight over the segment, quarter circles at its ends
-                r = 0.0
-                while r < 3.0:
-                    s = hs + g_att * max(0.0, r - ext)
-                    if s >= hmax:
-                        break
-                    r += s
-                    n = max(1, int(math.ceil(0.5 * math.pi * r / s)))
-                    th = 0.5 * math.pi * np.arange(0, n) / n
-                    left = np.c_[cx - ext - r * np.cos(th), cy + sgn * r * np.sin(th)]
-                    right = np.c_[cx + ext + r * np.cos(th), cy + sgn * r * np.sin(th)]
-                    m = max(1, int(round(2 * ext / s)))
-                    top = np.c_[cx - ext + 2 * ext * np.arange(0, m + 1) / m, np.full(m + 1, cy + sgn * r)]
-                    cands.append(("att", np.vstack([left, right, top]), s))
+            cands += attractor_rings(att, H, hmax, xa, xb, g_att)
             acc = [B]
             tree = cKDTree(B)
             for kind, P, s in cands:
@@ -395,8 +403,9 @@ def check_williams(E=1.0, nu=1.0 / 7.0):
 
 
 def frame(mesh):
-    """rotation R (rows e1, e2): e1 along the crack growth (+y), e2 = -x"""
-    return np.array([[0.0, 1.0], [-1.0, 0.0]])
+    """rotation R (rows e1, e2): e1 along the crack growth, e2 = e1 turned by +90 deg;
+    the straight beam crack's is e1 = +y, e2 = -x (a mesh of a curved crack carries its own R)"""
+    return getattr(mesh, "R", np.array([[0.0, 1.0], [-1.0, 0.0]]))
 
 
 def interaction(mesh, u, E, nu, rin, rout, gd=None):
@@ -596,32 +605,9 @@ def deck_geometry(Ld):
 NOMINAL = {"H": 1.0, "xc": 0.3, "a": 0.5, "xP": 0.75, "xs2": 2.0, "x0": -0.1, "x1": 2.1}
 
 
-def beam(level, geom=None, E=1.0, nu=1.0 / 7.0, load="point", wload=0.0, wsup=0.0, pin="left",
-         sup_pin_all=False, dpatch=1.0 / 88, quarter=True, mesh_cache=None):
-    """the beam; load: point | rigid (uniform v over width wload, free in x) | pressure (uniform
-    traction over wload); supports: v = 0 over width wsup (0: one node) at x = 0 and x = xs2;
-    pin: left | right | both (u = 0 at the middle node of that support / of both);
-    sup_pin_all: u = 0 on every node of the pinned support patch(es) (a single pinned point
-    under two pins is not well posed in a continuum: its stiffness vanishes as the mesh refines)"""
-    g = dict(NOMINAL if geom is None else geom)
-    hmax, dth, r1 = level
-    hs = dpatch / (4.0 if hmax > 0.03 else 8.0)
-    ext = max(2.0 * dpatch, 0.5 * max(wload, wsup) + 2 * hs)
-    att = ((0.0, 0.0, hs, ext), (g["xs2"], 0.0, hs, ext), (g["xP"], g["H"], hs, ext))
-    key = (level, tuple(sorted(g.items())), hs, ext, quarter)
-    if mesh_cache is not None and key in mesh_cache:
-        m = mesh_cache[key]
-    else:
-        m = Mesh(g["x0"], g["x1"], g["H"], g["xc"], g["a"], hmax, dth, r1, att, quarter=quarter)
-        if mesh_cache is not None:
-            mesh_cache[key] = m
-    kkey = (id(m), E, nu)
-    if mesh_cache is not None and kkey in mesh_cache:
-        K = mesh_cache[kkey]
-    else:
-        K = stiffness(m, E, nu)
-        if mesh_cache is not None:
-            mesh_cache[kkey] = K
+def beam_bcs(m, g, load="point", wload=0.0, wsup=0.0, pin="left", sup_pin_all=False):
+    """the beam's supports and load on mesh m (any mesh of the rectangle; beam() below):
+    fixed dofs, their values, the load vector, the two support and the load nodes"""
     X = m.X
     tol = 1e-9
 
@@ -662,6 +648,36 @@ def beam(level, geom=None, E=1.0, nu=1.0 / 7.0, load="point", wload=0.0, wsup=0.
                     f[2 * n0 + 1] -= ln / 6 / wload
                     f[2 * n1 + 1] -= ln / 6 / wload
                     f[2 * nm + 1] -= 4 * ln / 6 / wload
+    return fixed, vals, f, s1, s2, lp
+
+
+def beam(level, geom=None, E=1.0, nu=1.0 / 7.0, load="point", wload=0.0, wsup=0.0, pin="left",
+         sup_pin_all=False, dpatch=1.0 / 88, quarter=True, mesh_cache=None):
+    """the beam; load: point | rigid (uniform v over width wload, free in x) | pressure (uniform
+    traction over wload); supports: v = 0 over width wsup (0: one node) at x = 0 and x = xs2;
+    pin: left | right | both (u = 0 at the middle node of that support / of both);
+    sup_pin_all: u = 0 on every node of the pinned support patch(es) (a single pinned point
+    under two pins is not well posed in a continuum: its stiffness vanishes as the mesh refines)"""
+    g = dict(NOMINAL if geom is None else geom)
+    hmax, dth, r1 = level
+    hs = dpatch / (4.0 if hmax > 0.03 else 8.0)
+    ext = max(2.0 * dpatch, 0.5 * max(wload, wsup) + 2 * hs)
+    att = ((0.0, 0.0, hs, ext), (g["xs2"], 0.0, hs, ext), (g["xP"], g["H"], hs, ext))
+    key = (level, tuple(sorted(g.items())), hs, ext, quarter)
+    if mesh_cache is not None and key in mesh_cache:
+        m = mesh_cache[key]
+    else:
+        m = Mesh(g["x0"], g["x1"], g["H"], g["xc"], g["a"], hmax, dth, r1, att, quarter=quarter)
+        if mesh_cache is not None:
+            mesh_cache[key] = m
+    kkey = (id(m), E, nu)
+    if mesh_cache is not None and kkey in mesh_cache:
+        K = mesh_cache[kkey]
+    else:
+        K = stiffness(m, E, nu)
+        if mesh_cache is not None:
+            mesh_cache[kkey] = K
+    fixed, vals, f, s1, s2, lp = beam_bcs(m, g, load, wload, wsup, pin, sup_pin_all)
     u, r = solve(K, f, fixed, vals)
     P = -float(r[2 * lp + 1].sum()) if load == "rigid" else -float(f[1::2].sum())
     k = kvalues(m, u, E, nu, 1.0, P)

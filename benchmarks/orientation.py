@@ -19,6 +19,7 @@ growth of 0.25 L beyond each tip (mode-I path, in d); beam: the kink over
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -49,6 +50,17 @@ BIAXIAL_KINK = -70.5    # MTS, pure mode II
 # far from the beam's end, not 0.4 L from it.
 BEAM_KINK_MEASURED = -32.7
 BEAM_KINK_FE = -32.3
+
+
+def lefm_growth():
+    """the continuum crack growth's kink measures (benchmarks/fe_growth.py, da -> 0), if run:
+    {"beam": {"nominal"|"88"|"176": (deg, correction)}, "biaxial": [(right), (left)]}"""
+    path = os.path.join(ROOT, "benchmarks", "results", "fe_growth", "results.json")
+    if not os.path.exists(path):
+        return None
+    import fe_growth
+    with open(path) as f:
+        return fe_growth.limits(json.load(f))
 
 
 def key(scene, Ld, phi, pairs):
@@ -297,11 +309,20 @@ def section(out, sizes):
                     cells.append(f"{p['value']:.4f} ({100 * p['vs_phi0']:+.1f}%; "
                                  f"{100 * (p['peak_over_first'] - 1):+.1f}%; {dev})")
                 L.append(f"| {scene.upper()} 4/22 | {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    growth = lefm_growth()
+    growth_note = ""
+    if growth and growth["beam"]:
+        gb = growth["beam"]
+        growth_note = (" The same measure on the continuum crack's grown path (LEFM, MTS at every step, "
+                       "\"Continuum crack growth\" below): " +
+                       ", ".join(f"{gb[k][0]:.1f} ({'nominal geometry' if k == 'nominal' else 'built at L/d ' + k})"
+                                 for k in ("nominal", "88", "176") if k in gb) +
+                       "; the crack turns by a further 3 deg right after its kink, then slowly back.")
     L += ["", f"Beam: the kink over 0.15 L in degrees (MTS {MTS_KINK} from MODEL.md 5.2's K formulas; "
           f"{BEAM_KINK_MEASURED} from the K_II/K_I that the interaction integral measures on this "
           f"geometry; {BEAM_KINK_FE} from a continuum finite-element solution of the deck's geometry, "
           "-32.45 to -32.8 with its support patches at L/d 176 and -32.7 to -33.7 at L/d 88, "
-          "`benchmarks/beam_fe.py`), then (P_max/P_ref).", "",
+          "`benchmarks/beam_fe.py`), then (P_max/P_ref)." + growth_note, "",
           f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
         for Ld in sizes:
@@ -311,12 +332,26 @@ def section(out, sizes):
                           and q["phi"] == phi), None)
                 cells.append("" if b is None else f"{b['kink_deg']:.1f} ({b['ratio']:.3f})")
             L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    if growth and growth["beam"]:
+        L += [""]
+        for pairs in PAIRS:
+            parts = []
+            for Ld in sizes:
+                ref = growth["beam"].get(str(Ld))
+                ks = [q["kink_deg"] for q in out["beam"] if q["pairs"] == pairs and q["Ld"] == Ld
+                      and not math.isnan(q["kink_deg"])]
+                if ref and ks:
+                    parts.append(f"L/d {Ld}: {min(ks) - ref[0]:+.1f} .. {max(ks) - ref[0]:+.1f} deg")
+            if parts:
+                L.append(f"- pairs {pairs} against the LEFM growth of the same built geometry: " + "; ".join(parts) + ".")
     L += ["", f"Biaxial plate (alpha 60, a/L 0.41, pure shear on the crack): the kinks over 0.05 L "
           f"at the two tips in degrees (MTS {BIAXIAL_KINK}), then (peak Sigma_y sqrt(L) / its value "
           "at the first rupture). L/d 176 and 352 (pairs track only, `run_one` of this script): "
           "0.05 L spans 8.8 and 17.6 d there, against 4.4 d at L/d 88, where a lattice path's "
           "direction is resolved to several degrees; the kinks settle near -66 to -68, the mean "
-          "direction over 0.05 L of a crack that turns after its kink.", "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
+          "direction over 0.05 L of a crack that turns after its kink." +
+          (f" The continuum crack's grown path gives {growth['biaxial'][0][0]:.1f} / {growth['biaxial'][1][0]:.1f} "
+           "over 0.05 L (LEFM, \"Continuum crack growth\" below)." if growth and growth["biaxial"] else ""), "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:
         for Ld in out.get("biaxial_sizes", sizes):
             cells = []
@@ -327,6 +362,19 @@ def section(out, sizes):
                              f"({b['value'] / b['value_first']:.2f})")
             if any(cells):
                 L.append(f"| {pairs} | {Ld} | " + " | ".join(cells) + " |")
+    if growth and growth["biaxial"]:
+        ref = 0.5 * (growth["biaxial"][0][0] + growth["biaxial"][1][0])
+        L += [""]
+        for pairs in PAIRS:
+            parts = []
+            for Ld in out.get("biaxial_sizes", sizes):
+                ks = [k for q in out.get("biaxial", []) if q["pairs"] == pairs and q["Ld"] == Ld
+                      for k in (q["kink1_deg"], q["kink2_deg"]) if not math.isnan(k)]
+                if ks:
+                    near = sum(abs(k - ref) <= 5.0 for k in ks)
+                    parts.append(f"L/d {Ld}: {min(ks) - ref:+.1f} .. {max(ks) - ref:+.1f} deg ({near}/{len(ks)} tips within 5)")
+            if parts:
+                L.append(f"- pairs {pairs} against the LEFM growth ({ref:.1f}): " + "; ".join(parts) + ".")
     L += ["", "Plate with a hole (examples/hole, uniaxial tension along y, plate 8R square): the "
           "first rupture's distance from the equator in d, then (the largest distance from it of "
           "the ruptures within 2R of the centre; Sigma at the first rupture over Kirsch's "
@@ -380,10 +428,15 @@ def figure(out, sizes):
     ax.axhspan(MTS_KINK - 5, MTS_KINK + 5, color="0.85", label="MTS -41.4 +/- 5 (MODEL.md 5.2)")
     ax.axhline(BEAM_KINK_MEASURED, color="k", lw=0.8,
                label=f"MTS of the measured K_II/K_I ({BEAM_KINK_MEASURED})")
+    growth = lefm_growth()
+    for Ld, ls in (("88", "--"), ("176", ":")):
+        if growth and Ld in growth["beam"]:
+            ax.axhline(growth["beam"][Ld][0], color="tab:red", lw=0.9, ls=ls,
+                       label=f"LEFM growth, built L/d {Ld} ({growth['beam'][Ld][0]:.1f})")
     ax.set_xlabel("lattice angle phi (deg)")
     ax.set_ylabel("beam kink over 0.15 L (deg)")
     ax.set_title("beam, exact quasi-static")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6, loc="lower left", ncol=2)
     fig.tight_layout()
     path = os.path.join(RESULTS, "orientation.png")
     fig.savefig(path, dpi=110)
