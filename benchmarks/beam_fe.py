@@ -109,6 +109,60 @@ def attractor_rings(att, H, hmax, xa, xb, g_att):
     return out
 
 
+def attractor_size(att, hmax, g_att):
+    """the element size the attractors (cx, cy, hs, extent) ask for at p: hs over the segment
+    |x - cx| <= extent of the face y = cy and out to a distance extent, graded by g_att beyond"""
+    def h_at(p):
+        h = hmax
+        for cx, cy, hs, ext in att:
+            dist = math.hypot(max(0.0, abs(p[0] - cx) - ext), p[1] - cy)
+            h = min(h, hs + g_att * max(0.0, dist - ext))
+        return h
+    return h_at
+
+
+def quadratic(X, T3, tip_nodes, quarter):
+    """T6 elements from the corner mesh T3 on nodes X: (T6 with the mids of edges 01, 12, 20,
+    the midside nodes' positions, their edges' end nodes); quarter: the midside nodes of
+    the edges at tip_nodes at the quarter point"""
+    es = np.sort(np.vstack([T3[:, [0, 1]], T3[:, [1, 2]], T3[:, [2, 0]]]), axis=1)
+    uniq, inv = np.unique(es, axis=0, return_inverse=True)
+    mid = 0.5 * (X[uniq[:, 0]] + X[uniq[:, 1]])
+    if quarter:
+        for tn in tip_nodes:
+            for k, (i, j) in enumerate(uniq):
+                if i == tn or j == tn:
+                    o = j if i == tn else i
+                    mid[k] = 0.75 * X[tn] + 0.25 * X[o]
+    return np.hstack([T3, len(X) + inv.reshape(3, len(T3)).T]), mid, uniq
+
+
+def min_angle(X, T3):
+    """the smallest interior angle of the corner mesh, degrees"""
+    pa, pb, pc = X[T3[:, 0]], X[T3[:, 1]], X[T3[:, 2]]
+    ang = []
+    for u, v, w in ((pa, pb, pc), (pb, pc, pa), (pc, pa, pb)):
+        e1, e2 = v - u, w - u
+        c = (e1 * e2).sum(1) / np.linalg.norm(e1, axis=1) / np.linalg.norm(e2, axis=1)
+        ang.append(np.degrees(np.arccos(np.clip(c, -1, 1))))
+    return float(np.min(ang))
+
+
+def triangulate(pts, hfun, width):
+    """Delaunay triangles of the points (duplicates within 1e-9 (1 + width) dropped), without
+    slivers of area below 1e-6 h^2, counter-clockwise: (points, triangles)"""
+    _, ui = np.unique(np.round(pts / (1e-9 * (1 + abs(width))), 0), axis=0, return_index=True)
+    pts = pts[np.sort(ui)]
+    tri = Delaunay(pts).simplices
+    pa, pb, pc = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
+    area = 0.5 * ((pb[:, 0] - pa[:, 0]) * (pc[:, 1] - pa[:, 1]) - (pb[:, 1] - pa[:, 1]) * (pc[:, 0] - pa[:, 0]))
+    hmin = np.array([hfun(p) for p in (pa + pb + pc) / 3.0])
+    good = np.abs(area) > 1e-6 * hmin ** 2
+    tri, area = tri[good], area[good]
+    tri[area < 0] = tri[area < 0][:, [0, 2, 1]]
+    return pts, tri
+
+
 class Mesh:
     """T6 mesh of the rectangle [x0, x1] x [0, H] with an edge crack along
     x = xc from y = 0 to y = a (tip at (xc, a))."""
@@ -126,12 +180,7 @@ class Mesh:
             r = math.hypot(p[0] - tip[0], p[1] - tip[1])
             return min(hmax, max(r, r1) * dtheta)
 
-        def h_at(p):
-            h = hmax
-            for cx, cy, hs, ext in att:
-                dist = math.hypot(max(0.0, abs(p[0] - cx) - ext), p[1] - cy)
-                h = min(h, hs + g_att * max(0.0, dist - ext))
-            return h
+        h_at = attractor_size(att, hmax, g_att)
 
         def hfun(p):
             return min(h_tip(p), h_at(p))
@@ -197,19 +246,7 @@ class Mesh:
                 if len(P):
                     acc.append(P)
                     tree = cKDTree(np.vstack(acc))
-            pts = np.vstack(acc)
-            # drop duplicates
-            _, ui = np.unique(np.round(pts / (1e-9 * (1 + abs(x1 - x0))), 0), axis=0, return_index=True)
-            pts = pts[np.sort(ui)]
-            tri = Delaunay(pts).simplices
-            pa, pb, pc = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
-            area = 0.5 * ((pb[:, 0] - pa[:, 0]) * (pc[:, 1] - pa[:, 1]) - (pb[:, 1] - pa[:, 1]) * (pc[:, 0] - pa[:, 0]))
-            hmin = np.array([hfun(p) for p in (pa + pb + pc) / 3.0])
-            good = np.abs(area) > 1e-6 * hmin ** 2
-            tri = tri[good]
-            area = area[good]
-            tri[area < 0] = tri[area < 0][:, [0, 2, 1]]
-            halves.append((pts, tri))
+            halves.append(triangulate(np.vstack(acc), hfun, x1 - x0))
         # merge: the right half's nodes on x = xc with y >= a are the left half's
         (PL, TL), (PR, TR) = halves
         on_line_L = np.where(np.abs(PL[:, 0] - xc) < 1e-12)[0]
@@ -234,37 +271,17 @@ class Mesh:
         self.side = side_flag          # +1: left crack face copy, -1: right copy, 0 other
         self.tip_node = int(np.argmin(np.hypot(X[:, 0] - xc, X[:, 1] - a)))
         # midside nodes
-        edges = np.vstack([T3[:, [0, 1]], T3[:, [1, 2]], T3[:, [2, 0]]])
-        es = np.sort(edges, axis=1)
-        uniq, inv = np.unique(es, axis=0, return_inverse=True)
-        mid = 0.5 * (X[uniq[:, 0]] + X[uniq[:, 1]])
-        if quarter:
-            tn = self.tip_node
-            for k, (i, j) in enumerate(uniq):
-                if i == tn or j == tn:
-                    o = j if i == tn else i
-                    mid[k] = 0.75 * X[tn] + 0.25 * X[o]
-        nv = len(X)
-        midside_side = np.zeros(len(uniq), int)
+        nv, ne = len(X), len(T3)
+        self.T, mid, uniq = quadratic(X, T3, (self.tip_node,), quarter)
         # crack-face midside nodes inherit the side of their end nodes
         s1, s2 = side_flag[uniq[:, 0]], side_flag[uniq[:, 1]]
         midside_side = np.where(s1 != 0, s1, s2) * ((np.abs(mid[:, 0] - xc) < 1e-12) & (mid[:, 1] < a))
-        ne = len(T3)
-        inv = inv.reshape(3, ne).T
-        self.T = np.hstack([T3, nv + inv])        # T6: 3 corners, mids of 01, 12, 20
         self.X = np.vstack([X, mid])
         self.side = np.concatenate([side_flag, midside_side])
         self.nv = nv
         self.ne = ne
         self.nn = len(self.X)
-        # quality
-        pa, pb, pc = X[T3[:, 0]], X[T3[:, 1]], X[T3[:, 2]]
-        ang = []
-        for u, v, w in ((pa, pb, pc), (pb, pc, pa), (pc, pa, pb)):
-            e1, e2 = v - u, w - u
-            c = (e1 * e2).sum(1) / np.linalg.norm(e1, axis=1) / np.linalg.norm(e2, axis=1)
-            ang.append(np.degrees(np.arccos(np.clip(c, -1, 1))))
-        self.min_angle = float(np.min(ang))
+        self.min_angle = min_angle(X, T3)
 
     def boundary_nodes(self, pred):
         return np.where(pred(self.X[:, 0], self.X[:, 1]))[0]

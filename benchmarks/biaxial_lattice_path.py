@@ -66,8 +66,32 @@ def run_deck(launcher, Ld, phi, tmp, extra=()):
     return result, np.column_stack([atoms["x"][order], atoms["y"][order]])
 
 
-def perfect_path_kinks(result, pos):
-    """The kink over 0.05 L of the bonds crossed by the exact MTS line from each tip."""
+def lefm_branches():
+    """The continuum crack's grown branches (benchmarks/fe_growth.py, its smallest step), each from its
+    pre-crack tip outwards, in units of L relative to that tip: (right, left), or None if not run"""
+    path = os.path.join(ROOT, "benchmarks", "results", "fe_growth", "results.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        runs = json.load(f)["biaxial"]
+    r = min(runs, key=lambda r: r["da"])
+    n0, P = len(r["steps"]), np.array(r["path"])
+    right, left = P[n0 + 1:], P[n0::-1]
+    return right - right[0], left - left[0]
+
+
+def crossed_kink(a, b, precrack, polyline, tip, axis, radius):
+    """crack_path's kink of the bonds a-b that the polyline crosses (the pre-crack's left out)"""
+    crossed = np.zeros(len(a), bool)
+    for p0, p1 in zip(polyline[:-1], polyline[1:]):
+        crossed |= crack_path._crosses(a, b, p0, p1)
+    crossed &= ~precrack
+    return crack_path.kink(0.5 * (a[crossed] + b[crossed]), tip, axis, radius)
+
+
+def perfect_path_kinks(result, pos, branches=None):
+    """The kink over 0.05 L of the bonds crossed by the exact MTS line from each tip, and (branches:
+    lefm_branches()) by the continuum crack's grown path drawn from each tip."""
     L = float(result["Ld"])    # d = 1
     pairs = np.array(sorted(cKDTree(pos).query_pairs(1.1)))
     a, b = pos[pairs[:, 0]], pos[pairs[:, 1]]
@@ -78,14 +102,14 @@ def perfect_path_kinks(result, pos):
     out = []
     # the deck's order: kink1 at (x2, y2), whose crack axis points along +(90 - alpha)
     axis_deg = 90.0 - float(result["alpha"])
-    for tip, axis in ((tip2, axis_deg), (tip1, axis_deg + 180.0)):
+    lefm = []
+    for t, (tip, axis) in enumerate(((tip2, axis_deg), (tip1, axis_deg + 180.0))):
         direction = math.radians(axis + MTS_KINK)
         end = tip + (radius + 2.0) * np.array([math.cos(direction), math.sin(direction)])
-        crossed = crack_path._crosses(a, b, tip, end) & ~precrack
-        mid = 0.5 * (a[crossed] + b[crossed])
-        k, n = crack_path.kink(mid, tip, axis, radius)
-        out.append((k, n))
-    return out
+        out.append(crossed_kink(a, b, precrack, np.array([tip, end]), tip, axis, radius))
+        if branches is not None:
+            lefm.append(crossed_kink(a, b, precrack, tip + L * branches[t], tip, axis, radius))
+    return out, lefm
 
 
 def main():
@@ -94,19 +118,23 @@ def main():
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
     args = ap.parse_args()
     rows = []
+    branches = lefm_branches()
     with tempfile.TemporaryDirectory() as work:
         for Ld in args.sizes:
             for name, _ in ANGLES:
                 tmp = tempfile.mkdtemp(dir=work)
                 result, pos = run_deck(args.launcher, Ld, name, tmp)
-                (k1, n1), (k2, n2) = perfect_path_kinks(result, pos)
+                ((k1, n1), (k2, n2)), lefm = perfect_path_kinks(result, pos, branches)
                 row = dict(Ld=Ld, phi=name, perfect_kink1_deg=round(k1, 2), perfect_kink2_deg=round(k2, 2),
                            perfect_bonds=[n1, n2], track_kink1_deg=result["kink1_deg"],
                            track_kink2_deg=result["kink2_deg"], radius_d=0.05 * Ld)
+                if lefm:
+                    row.update(lefm_kink1_deg=round(lefm[0][0], 2), lefm_kink2_deg=round(lefm[1][0], 2))
                 rows.append(row)
                 print(f"L/d {Ld} phi {name}: the exact MTS line's crossed bonds measure {k1:.1f} / {k2:.1f} deg "
-                      f"({n1} / {n2} bonds within 0.05 L); track's path {result['kink1_deg']:.1f} / "
-                      f"{result['kink2_deg']:.1f}", flush=True)
+                      f"({n1} / {n2} bonds within 0.05 L)" + (f"; the LEFM path's {lefm[0][0]:.1f} / {lefm[1][0]:.1f}"
+                                                              if lefm else "") +
+                      f"; track's path {result['kink1_deg']:.1f} / {result['kink2_deg']:.1f}", flush=True)
     os.makedirs(OUT, exist_ok=True)
     with open(os.path.join(OUT, "results.json"), "w") as f:
         json.dump(dict(command="/usr/bin/python3 benchmarks/biaxial_lattice_path.py --sizes "
@@ -114,8 +142,8 @@ def main():
     write_section(rows)
 
 
-def within(k, band=5.0):
-    return abs(k - MTS_KINK) <= band
+def within(k, band=5.0, ref=MTS_KINK):
+    return abs(k - ref) <= band
 
 
 def write_section(rows):
@@ -129,15 +157,20 @@ def write_section(rows):
          "and -0.015 at L/d 88, phi = 0 (read once from pairs track's tip evaluation by a temporary print, "
          "not by this script). A rule can do no better for a straight kink than to break the bonds that the "
          "exact MTS line from the tip crosses. This section draws that line on the deck's own lattice, from "
-         "its own tips, and measures the crossed bonds as the deck measures ruptures. The first number of each "
-         "cell is this perfect path's kink, the second (in brackets) pairs track's; both tips, right / left.",
+         "its own tips, and measures the crossed bonds as the deck measures ruptures. The continuum crack does "
+         "not run straight: it turns after its kink (benchmarks/fe_growth.py, \"Continuum crack growth\": "
+         "-66.2 over 0.05 L), so the path a rule that follows LEFM can at best break is that grown path, drawn "
+         "from the deck's tips on its lattice in the same way. Each cell: the straight MTS line's kink, the "
+         "LEFM path's, then (in brackets) pairs track's; both tips, right / left.",
          "", f"| L/d | 0.05 L (d) | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
+    lefm = all("lefm_kink1_deg" in r for r in rows)
     for Ld in sizes:
         cells = []
         for name, _ in ANGLES:
             r = next((r for r in rows if r["Ld"] == Ld and r["phi"] == name), None)
             cells.append("" if r is None else
-                         f"{r['perfect_kink1_deg']:.1f} / {r['perfect_kink2_deg']:.1f} "
+                         f"{r['perfect_kink1_deg']:.1f} / {r['perfect_kink2_deg']:.1f}; " +
+                         (f"{r['lefm_kink1_deg']:.1f} / {r['lefm_kink2_deg']:.1f} " if lefm else "") +
                          f"({r['track_kink1_deg']:.1f} / {r['track_kink2_deg']:.1f})")
         L.append(f"| {Ld} | {0.05 * Ld:.1f} | " + " | ".join(cells) + " |")
     for Ld in sizes:
@@ -148,6 +181,14 @@ def write_section(rows):
         L.append("")
         L.append(f"L/d {Ld}: the perfect path is within 5 deg of -70.5 at {perfect_in} of {2 * len(rs)} tips "
                  f"(its largest miss {worst:.1f} deg); pairs track at {track_in} of {2 * len(rs)}.")
+        if lefm:
+            bar = [r for r in rs if r["phi"] in ("0", "PI/12", "PI/6")]
+            lefm_in = sum(within(r[f"lefm_kink{t}_deg"]) for r in bar for t in (1, 2))
+            lefm_worst = max(abs(r[f"lefm_kink{t}_deg"] - MTS_KINK) for r in bar for t in (1, 2))
+            track_bar = sum(within(r[f"track_kink{t}_deg"]) for r in bar for t in (1, 2))
+            L.append(f"At the bar's angles (0, PI/12, PI/6) the LEFM path drawn on the lattice is within 5 deg of "
+                     f"-70.5 at {lefm_in} of {2 * len(bar)} tips (its largest miss {lefm_worst:.1f} deg), "
+                     f"pairs track at {track_bar} of {2 * len(bar)}.")
     L.append("")
     with open(os.path.join(OUT, "section.md"), "w") as f:
         f.write("\n".join(L))

@@ -43,7 +43,7 @@ import sys
 import time
 
 import numpy as np
-from scipy.spatial import Delaunay, cKDTree
+from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import beam_fe as fe  # noqa: E402
@@ -82,12 +82,7 @@ class CrackMesh:
             r = np.min(np.hypot(tip_pts[:, 0] - p[0], tip_pts[:, 1] - p[1]))
             return min(hmax, max(r, r1) * dtheta)
 
-        def h_at(p):
-            h = hmax
-            for cx, cy, hs, ext in att:
-                dist = math.hypot(max(0.0, abs(p[0] - cx) - ext), p[1] - cy)
-                h = min(h, hs + g_att * max(0.0, dist - ext))
-            return h
+        h_at = fe.attractor_size(att, hmax, g_att)
 
         def hfun(p):
             return min(h_tip(p), h_at(p))
@@ -147,16 +142,7 @@ class CrackMesh:
             if len(P):
                 acc.append(P)
                 tree = cKDTree(np.vstack(acc))
-        pts = np.vstack(acc)
-        _, ui = np.unique(np.round(pts / (1e-9 * (1 + abs(x1 - x0))), 0), axis=0, return_index=True)
-        pts = pts[np.sort(ui)]
-        tri = Delaunay(pts).simplices
-        pa, pb, pc = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
-        area = 0.5 * ((pb[:, 0] - pa[:, 0]) * (pc[:, 1] - pa[:, 1]) - (pb[:, 1] - pa[:, 1]) * (pc[:, 0] - pa[:, 0]))
-        hmin = np.array([hfun(p) for p in (pa + pb + pc) / 3.0])
-        good = np.abs(area) > 1e-6 * hmin ** 2
-        tri, area = tri[good], area[good]
-        tri[area < 0] = tri[area < 0][:, [0, 2, 1]]
+        pts, tri = fe.triangulate(np.vstack(acc), hfun, x1 - x0)
         # the path's nodes in order, and its segments as mesh edges
         tree = cKDTree(pts)
         _, pidx = tree.query(P_path)
@@ -212,27 +198,12 @@ class CrackMesh:
         self.tip_nodes = sorted(tip_nodes)
         # midside nodes, quarter points at the tips
         T3 = tri
-        es = np.sort(np.vstack([T3[:, [0, 1]], T3[:, [1, 2]], T3[:, [2, 0]]]), axis=1)
-        uniq, inv = np.unique(es, axis=0, return_inverse=True)
-        mid = 0.5 * (X[uniq[:, 0]] + X[uniq[:, 1]])
-        if quarter:
-            for tn in tip_nodes:
-                for k, (i, j) in enumerate(uniq):
-                    if i == tn or j == tn:
-                        o = j if i == tn else i
-                        mid[k] = 0.75 * X[tn] + 0.25 * X[o]
         nv, ne = len(X), len(T3)
-        self.T = np.hstack([T3, nv + inv.reshape(3, ne).T])
+        self.T, mid, _ = fe.quadratic(X, T3, tip_nodes, quarter)
         self.X = np.vstack([X, mid])
         self.side = np.r_[side, np.zeros(len(mid), int)]
         self.nv, self.ne, self.nn = nv, ne, len(self.X)
-        pa, pb, pc = X[T3[:, 0]], X[T3[:, 1]], X[T3[:, 2]]
-        ang = []
-        for u, v, w in ((pa, pb, pc), (pb, pc, pa), (pc, pa, pb)):
-            e1, e2 = v - u, w - u
-            c = (e1 * e2).sum(1) / np.linalg.norm(e1, axis=1) / np.linalg.norm(e2, axis=1)
-            ang.append(np.degrees(np.arccos(np.clip(c, -1, 1))))
-        self.min_angle = float(np.min(ang))
+        self.min_angle = fe.min_angle(X, T3)
 
     def k_at(self, u, end, domains, scale):
         """K_I, K_II at the tip path[end] (end 0 or -1) in its own frame (e1 along the last

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """pairs track's two interaction integrals at a kinked tip (issue 14):
-fix brittle/break tip_integral straight (the default: the frame of the
-crack's mean direction in the domain) against kinked (the tip's own frame
+fix brittle/break tip_integral kinked (the default: the tip's own frame
 with the kink's line terms; a branch shorter than r_in from its parent's K
-by the first-order kink functions; doc/fix_brittle_break.rst).
+by the first-order kink functions) against straight (the frame of the
+crack's mean direction in the domain; doc/fix_brittle_break.rst).
 
 - kfield: tests/decks/in.kinked_tip, a crack in the boundary-layer disk (R
   30 d, the exact field of K_I = 1 on its ring) with a straight branch of b
@@ -16,6 +16,7 @@ by the first-order kink functions; doc/fix_brittle_break.rst).
   the kink over 0.15 L and the first rupture's load.
 
     /usr/bin/python3 benchmarks/kinked_tips.py [--sizes 88 176] [--jobs 2]   # ~7 min
+    /usr/bin/python3 benchmarks/kinked_tips.py --report    # section.md from the stored results
 
 Writes benchmarks/results/kinked_tips/{results.json,section.md} (REPORT.md's
 section "Kinked tips", through benchmarks/report.py).
@@ -59,10 +60,12 @@ def beam(launcher, Ld, phi, integral):
 
 
 def section(res):
+    growth = orientation.lefm_growth()
+    growth_bx = None if growth is None else 0.5 * (growth["biaxial"][0][0] + growth["biaxial"][1][0])
     out = ["", "## Kinked tips", "",
-           "pairs track's interaction integral at a kinked tip, `tip_integral straight` (the default: the frame of "
-           "the crack's mean direction in the domain) against `kinked` (the tip's own frame with the kink's line "
-           "terms, a branch shorter than r_in from its parent's K by the first-order kink functions; "
+           "pairs track's interaction integral at a kinked tip, `tip_integral kinked` (the default: the tip's own "
+           "frame with the kink's line terms, a branch shorter than r_in from its parent's K by the first-order kink "
+           "functions) against `straight` (the frame of the crack's mean direction in the domain; "
            "`doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/kinked_tips.py`.", "",
            "A branch of b d at theta from a crack in the boundary-layer disk (tests/decks/in.kinked_tip, R 30 d, "
            "the ring at the exact field of K_I = 1): the branch tip's K_eq over domains 1.5-4.5, 2-6 and 3-9 d, "
@@ -74,20 +77,28 @@ def section(res):
         out.append(f"| {k['theta']} | {k['branch']} | {k['want']:.4f} | {cell(k['straight'])} | {cell(k['kinked'])} |")
     out += ["", "(the largest deviation from the first-order value in brackets)", "",
             "The biaxial plate (examples/biaxial, brittle/quasistatic): the kinks over 0.05 L, right / left tip "
-            "(MTS -70.5 deg; issue 14's bar +/-5 deg at L/d 88), and how many of the 10 tips lie within 5 deg.", "",
-            "| integral | L/d | " + " | ".join(f"phi = {a}" for a in ANGLES) + " | within 5 deg |",
-            "|---|---|" + "---|" * (len(ANGLES) + 1)]
+            "(MTS -70.5 deg, the initial kink; issue 14's bar +/-5 deg at L/d 88), and how many of the 10 tips lie "
+            "within 5 deg of it" + ("" if growth is None else
+                                     f" and of the continuum crack's grown path, {growth_bx:.1f} (\"Continuum crack growth\")")
+            + ".", "",
+            "| integral | L/d | " + " | ".join(f"phi = {a}" for a in ANGLES) + " | within 5 deg of -70.5 |" +
+            ("" if growth is None else f" within 5 deg of {growth_bx:.1f} |"),
+            "|---|---|" + "---|" * (len(ANGLES) + (1 if growth is None else 2))]
     for integral in INTEGRALS:
         for Ld in sorted({b["Ld"] for b in res["biaxial"]}):
             row = [b for b in res["biaxial"] if b["integral"] == integral and b["Ld"] == Ld]
             row.sort(key=lambda b: ANGLES.index(b["phi"]))
             n = sum(abs(b[k] - MTS_KINK) <= 5.0 for b in row for k in ("kink1_deg", "kink2_deg"))
+            ng = None if growth is None else sum(abs(b[k] - growth_bx) <= 5.0 for b in row for k in ("kink1_deg", "kink2_deg"))
             out.append(f"| {integral} | {Ld} | " + " | ".join(f"{b['kink1_deg']:.1f} / {b['kink2_deg']:.1f}" for b in row)
-                       + f" | {n}/{2 * len(row)} |")
+                       + f" | {n}/{2 * len(row)} |" + ("" if ng is None else f" {ng}/{2 * len(row)} |"))
     if res.get("beam"):
         out += ["", "The beam (examples/beam, brittle/quasistatic, the orientation study's settings): the kink over 0.15 L "
-                "in degrees (MODEL.md 5.2's -41.4; the FE solution of the deck's geometry -32.3 to -33.7, "
-                "`benchmarks/beam_fe.py`), then (the first rupture's P/P_ref).", "",
+                "in degrees (MODEL.md 5.2's -41.4; the initial MTS kink of the FE solution of the deck's geometry -32.3 "
+                "to -33.7, `benchmarks/beam_fe.py`" + ("" if growth is None else
+                "; the continuum crack grown on the built geometry, over the same 0.15 L: " +
+                ", ".join(f"{growth['beam'][k][0]:.1f} at L/d {k}" for k in ("88", "176") if k in growth["beam"])) +
+                "), then (the first rupture's P/P_ref).", "",
                 "| integral | L/d | " + " | ".join(f"phi = {a}" for a in ANGLES) + " |",
                 "|---|---|" + "---|" * len(ANGLES)]
         for integral in INTEGRALS:
@@ -105,7 +116,15 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="+", default=[88, 176])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
+    ap.add_argument("--report", action="store_true", help="only write section.md from the stored results")
     args = ap.parse_args()
+    if args.report:
+        with open(os.path.join(OUT, "results.json")) as f:
+            res = json.load(f)
+        with open(os.path.join(OUT, "section.md"), "w") as f:
+            f.write("\n".join(section(res)) + "\n")
+        print("wrote", os.path.join(OUT, "section.md"))
+        return
     t = test_kinked_tip
     res = {"kfield": [], "biaxial": []}
     with tempfile.TemporaryDirectory() as tmp:

@@ -348,8 +348,8 @@ def section(out, sizes):
           f"at the two tips in degrees (MTS {BIAXIAL_KINK}), then (peak Sigma_y sqrt(L) / its value "
           "at the first rupture). L/d 176 and 352 (pairs track only, `run_one` of this script): "
           "0.05 L spans 8.8 and 17.6 d there, against 4.4 d at L/d 88, where a lattice path's "
-          "direction is resolved to several degrees; the kinks settle near -66 to -68, the mean "
-          "direction over 0.05 L of a crack that turns after its kink." +
+          "direction is resolved to several degrees; the kinks approach the mean direction over "
+          "0.05 L of a crack that turns after its kink, not the initial kink." +
           (f" The continuum crack's grown path gives {growth['biaxial'][0][0]:.1f} / {growth['biaxial'][1][0]:.1f} "
            "over 0.05 L (LEFM, \"Continuum crack growth\" below)." if growth and growth["biaxial"] else ""), "", f"| pairs | L/d | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     for pairs in PAIRS:

@@ -427,9 +427,9 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
         L += quasistatic_section(plain, every, static, results, rel)
         L += lattice_factor_section(qs)
     # sections that other studies write: benchmarks/lefm_limit.py report, orientation.py report, fe_growth.py, hole_facets.py,
-    # kinked_tips.py, track_dynamics.py report, timestep_convergence.py report, check_skip.py
-    for study in ("lefm_limit", "orientation", "fe_growth", "lattice_path", "kinked_tips", "hole_facets", "track_dynamics", "timestep",
-                  "check_skip"):
+    # kinked_tips.py, hole_nucleation.py, track_dynamics.py report, timestep_convergence.py report, check_skip.py
+    for study in ("lefm_limit", "orientation", "fe_growth", "lattice_path", "kinked_tips", "hole_facets",
+                  "hole_nucleation", "track_dynamics", "timestep", "check_skip"):
         path = os.path.join(ROOT, "benchmarks", "results", study, "section.md")
         if os.path.exists(path):
             with open(path) as f:

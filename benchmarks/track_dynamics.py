@@ -133,8 +133,9 @@ def section(rows):
     L = ["", "## Pairs track in a run", "",
          "fix brittle/break `pairs track` in a dynamic run against the exact quasi-static solver on the same "
          "deck (`/usr/bin/python3 benchmarks/track_dynamics.py --sizes 22 44 --angles 0 PI/12 PI/6 0.3 "
-         "--scenes mt`, `... --sizes 22 --angles 0 PI/6 --scenes beam` and `... --protocol hold` for the "
-         "beam cases marked hold; the panel loaded over 40 wave transits, the "
+         "--scenes mt`, `... --sizes 22 --angles 0 PI/6 --scenes beam` (L/d 44 likewise), and `... --protocol "
+         "hold` (with `--every N` where the row names one) for the beam cases marked hold; the panel loaded over "
+         "40 wave transits, the "
          "beam over 160). *first*: the load at the first rupture (panel Sigma sqrt(L)/K_IC, beam P/P_ref), "
          "run against exact; *same order*: the exact solver's ruptures that the run breaks in the same order "
          "along each front (an MT panel's two fronts, each until it comes within 2 d of its free side); "
@@ -153,19 +154,27 @@ def section(rows):
                  f"| {name} | {r['value_first_dynamic']:.5f} | "
                  f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | - | "
                  f"{kink} | {r['wall_dynamic_s']:.0f} |")
+    splits = []
+    for r in rows:
+        for side, f in r["fronts"].items():
+            if f["same"] < f["exact"] and f["exact_next"] and f["run_next"]:
+                shared = "the neighbouring exit of the same tip triangle, " if set(f["exact_next"]) & set(f["run_next"]) else ""
+                splits.append(f"{r['scene']} L/d {r['Ld']} phi {r['phi']}"
+                              + ("" if r.get("protocol", "standard") == "standard" else f" ({r['protocol']})")
+                              + f" ({side} front) follows the exact growth for {f['same']} ruptures, then takes "
+                              + f"{shared}{f['run_next'][0]}-{f['run_next'][1]} against {f['exact_next'][0]}-{f['exact_next'][1]}")
     L += ["", "The beam's crack grows unstably from its first rupture (every exact event needs a lower load "
           "than the one before), so in a run it runs, and its path is the dynamic one: the run's first "
           "rupture comes 3-4% late at 160 transits (the paper's rule: the same; benchmarks/sweep.py "
-          "extrapolates two rates), and its kink is steeper than the exact growth's. *(hold)*: the beam deck's "
+          "extrapolates two rates). *(hold)*: the beam deck's "
           "hold protocol (`--protocol hold`: `-var hold 1`, rule worst, a check every 4000 (L/d)/44 steps): "
           "the load point stops at the first rupture and each check breaks the most loaded bond after the "
           "beam has come to rest. In a linear lattice the most loaded bond does not depend on the load, so "
           "the run follows the exact growth although that growth's load falls from rupture to rupture; its "
           "first rupture's load is P / (K_tt/K_IC) at the check that found it. Where a tip's two exits are "
-          "nearly tied, the run's K (the beam at rest to a residual, not exactly) can pick the other: the "
-          "beam at L/d 44, phi PI/6 follows the exact growth for 7 ruptures, then takes the neighbouring exit "
-          "of the same tip triangle (2712-2824 against 2711-2824).", "",
-          f"Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
+          "nearly tied, the run's K (the lattice at rest to a residual, not exactly, or still moving) can pick "
+          "the other" + (": " + "; ".join(splits) if splits else "") + ".", "",
+          "Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
           "the rupture files of both solvers per case beside it."]
     return L
 

@@ -30,7 +30,7 @@ namespace BrittleDEM {
 
 struct TipDomainSize {
   double r_in = 2.0, r_out = 6.0;    // in disk diameters
-  bool kinked = false;               // tip_integral kinked (brittle_tip_rule.cpp)
+  bool kinked = true;                // tip_integral kinked, the default (brittle_tip_rule.cpp)
 };
 
 struct TipMaterial {
