@@ -89,6 +89,66 @@ def crossed_kink(a, b, precrack, polyline, tip, axis, radius):
     return crack_path.kink(0.5 * (a[crossed] + b[crossed]), tip, axis, radius)
 
 
+def _polyline_distance(P, line):
+    """distance of the points P from the polyline, and the arc length of their nearest points"""
+    best, arc, s0 = np.full(len(P), np.inf), np.zeros(len(P)), 0.0
+    for p0, p1 in zip(line[:-1], line[1:]):
+        d = p1 - p0
+        ln = math.hypot(*d)
+        t = np.clip(((P - p0) @ d) / (ln * ln), 0.0, 1.0)
+        dist = np.hypot(*(P - p0 - t[:, None] * d[None, :]).T)
+        closer = dist < best
+        best[closer], arc[closer] = dist[closer], s0 + t[closer] * ln
+        s0 += ln
+    return best, arc
+
+
+def connected_kink(pos, pairs, precrack, line, tip, axis, radius, far=1.5, width=4096):
+    """The kink of the connected crack nearest the polyline: of every chain of lattice triangles from
+    the tip triangle (the pre-crack's end triangle nearest the tip), each step leaving the current
+    triangle by one of its two other edges, until a rupture leaves the radius, the one whose rupture
+    midpoints lie nearest the line (least mean square distance; chains that stray farther than far d
+    are dropped, and each depth keeps the width nearest). A crack must start in its tip triangle; the
+    bonds a line crosses need not."""
+    from scipy.spatial import Delaunay
+    edge_id = {tuple(sorted(map(int, e))): k for k, e in enumerate(pairs)}
+    tris = [t for t in Delaunay(pos).simplices
+            if all(tuple(sorted((int(t[a]), int(t[b])))) in edge_id for a, b in ((0, 1), (1, 2), (2, 0)))]
+    edges_of = [[edge_id[tuple(sorted((int(t[a]), int(t[b]))))] for a, b in ((0, 1), (1, 2), (2, 0))] for t in tris]
+    tris_of = {}
+    for n, es in enumerate(edges_of):
+        for e in es:
+            tris_of.setdefault(e, []).append(n)
+    cent = np.array([pos[t].mean(0) for t in tris])
+    ends = [n for n, es in enumerate(edges_of) if sum(precrack[e] for e in es) == 1]
+    start = min(ends, key=lambda n: math.hypot(*(cent[n] - tip)))
+    entered = {n for n, es in enumerate(edges_of) if any(precrack[e] for e in es)}
+    mids = pos[pairs].mean(1)
+    dist = {}
+
+    def d(e):
+        if e not in dist:
+            dist[e] = _polyline_distance(mids[e][None, :], line)[0][0]
+        return dist[e]
+
+    # breadth first, keeping the `width` chains nearest the line at each depth (every chain at L/d 88)
+    front, done = [(0.0, [], start, frozenset(entered))], []
+    while front:
+        grown = []
+        for sq, chain, cur, seen in front:
+            for e in edges_of[cur]:
+                nxt = [t for t in tris_of[e] if t != cur]
+                if precrack[e] or not nxt or nxt[0] in seen or d(e) > far:
+                    continue
+                item = (sq + d(e) ** 2, chain + [e], nxt[0], seen | {nxt[0]})
+                (done if math.hypot(*(mids[e] - tip)) > radius + 1.0 else grown).append(item)
+        front = sorted(grown, key=lambda c: c[0])[:width]
+    if not done:
+        return None, 0
+    best = min(done, key=lambda c: c[0] / len(c[1]))
+    return crack_path.kink(mids[best[1]], tip, axis, radius)
+
+
 def perfect_path_kinks(result, pos, branches=None):
     """The kink over 0.05 L of the bonds crossed by the exact MTS line from each tip, and (branches:
     lefm_branches()) by the continuum crack's grown path drawn from each tip."""
@@ -108,7 +168,9 @@ def perfect_path_kinks(result, pos, branches=None):
         end = tip + (radius + 2.0) * np.array([math.cos(direction), math.sin(direction)])
         out.append(crossed_kink(a, b, precrack, np.array([tip, end]), tip, axis, radius))
         if branches is not None:
-            lefm.append(crossed_kink(a, b, precrack, tip + L * branches[t], tip, axis, radius))
+            line = tip + L * branches[t]
+            lefm.append((crossed_kink(a, b, precrack, line, tip, axis, radius),
+                         connected_kink(pos, pairs, precrack, line, tip, axis, radius)))
     return out, lefm
 
 
@@ -129,10 +191,12 @@ def main():
                            perfect_bonds=[n1, n2], track_kink1_deg=result["kink1_deg"],
                            track_kink2_deg=result["kink2_deg"], radius_d=0.05 * Ld)
                 if lefm:
-                    row.update(lefm_kink1_deg=round(lefm[0][0], 2), lefm_kink2_deg=round(lefm[1][0], 2))
+                    row.update(lefm_kink1_deg=round(lefm[0][0][0], 2), lefm_kink2_deg=round(lefm[1][0][0], 2),
+                               chain_kink1_deg=round(lefm[0][1][0], 2), chain_kink2_deg=round(lefm[1][1][0], 2))
                 rows.append(row)
                 print(f"L/d {Ld} phi {name}: the exact MTS line's crossed bonds measure {k1:.1f} / {k2:.1f} deg "
-                      f"({n1} / {n2} bonds within 0.05 L)" + (f"; the LEFM path's {lefm[0][0]:.1f} / {lefm[1][0]:.1f}"
+                      f"({n1} / {n2} bonds within 0.05 L)" + (f"; the LEFM path's {lefm[0][0][0]:.1f} / {lefm[1][0][0]:.1f}"
+                                                              f", as a connected crack {lefm[0][1][0]:.1f} / {lefm[1][1][0]:.1f}"
                                                               if lefm else "") +
                       f"; track's path {result['kink1_deg']:.1f} / {result['kink2_deg']:.1f}", flush=True)
     os.makedirs(OUT, exist_ok=True)
@@ -160,8 +224,12 @@ def write_section(rows):
          "its own tips, and measures the crossed bonds as the deck measures ruptures. The continuum crack does "
          "not run straight: it turns after its kink (benchmarks/fe_growth.py, \"Continuum crack growth\": "
          "-66.2 over 0.05 L), so the path a rule that follows LEFM can at best break is that grown path, drawn "
-         "from the deck's tips on its lattice in the same way. Each cell: the straight MTS line's kink, the "
-         "LEFM path's, then (in brackets) pairs track's; both tips, right / left.",
+         "from the deck's tips on its lattice in the same way. The bonds a line crosses need not form a "
+         "crack that starts in the tip triangle; a connected crack that follows the LEFM path as closely as a "
+         "chain of triangles can (from the tip triangle, each step leaving by the exit whose next triangle's "
+         "centroid lies nearer the path) is the third measure. Each cell: the straight MTS line's kink; the "
+         "LEFM path's crossed bonds; the connected crack along it; then (in brackets) pairs track's; both "
+         "tips, right / left.",
          "", f"| L/d | 0.05 L (d) | {heads} |", "|---|---|" + "---|" * len(ANGLES)]
     lefm = all("lefm_kink1_deg" in r for r in rows)
     for Ld in sizes:
@@ -170,7 +238,8 @@ def write_section(rows):
             r = next((r for r in rows if r["Ld"] == Ld and r["phi"] == name), None)
             cells.append("" if r is None else
                          f"{r['perfect_kink1_deg']:.1f} / {r['perfect_kink2_deg']:.1f}; " +
-                         (f"{r['lefm_kink1_deg']:.1f} / {r['lefm_kink2_deg']:.1f} " if lefm else "") +
+                         (f"{r['lefm_kink1_deg']:.1f} / {r['lefm_kink2_deg']:.1f}; "
+                          f"{r['chain_kink1_deg']:.1f} / {r['chain_kink2_deg']:.1f} " if lefm else "") +
                          f"({r['track_kink1_deg']:.1f} / {r['track_kink2_deg']:.1f})")
         L.append(f"| {Ld} | {0.05 * Ld:.1f} | " + " | ".join(cells) + " |")
     for Ld in sizes:
@@ -186,8 +255,11 @@ def write_section(rows):
             lefm_in = sum(within(r[f"lefm_kink{t}_deg"]) for r in bar for t in (1, 2))
             lefm_worst = max(abs(r[f"lefm_kink{t}_deg"] - MTS_KINK) for r in bar for t in (1, 2))
             track_bar = sum(within(r[f"track_kink{t}_deg"]) for r in bar for t in (1, 2))
+            chain_in = sum(within(r[f"chain_kink{t}_deg"]) for r in bar for t in (1, 2))
+            chain_worst = max(abs(r[f"chain_kink{t}_deg"] - MTS_KINK) for r in bar for t in (1, 2))
             L.append(f"At the bar's angles (0, PI/12, PI/6) the LEFM path drawn on the lattice is within 5 deg of "
                      f"-70.5 at {lefm_in} of {2 * len(bar)} tips (its largest miss {lefm_worst:.1f} deg), "
+                     f"the connected crack along it at {chain_in} (largest miss {chain_worst:.1f} deg), "
                      f"pairs track at {track_bar} of {2 * len(bar)}.")
     L.append("")
     with open(os.path.join(OUT, "section.md"), "w") as f:
