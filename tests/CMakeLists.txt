@@ -435,6 +435,14 @@ if(python_found)
   endforeach()
 endif()
 
+# the continuum crack-growth reference (benchmarks/fe_growth.py): its cut mesh in an exact
+# Williams field, the kink measure of a path, the extrapolation to da -> 0
+if(python_found)
+  add_test(NAME fe_growth_reference
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_fe_growth.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fe_growth_reference PROPERTIES LABELS static FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+
 # the quasi-static reference solver (python/brittle_static.py, benchmarks/static_reference.py)
 if(python_found)
   foreach(part patch panels beam kfield)
