@@ -622,6 +622,13 @@ def deck_geometry(Ld):
 NOMINAL = {"H": 1.0, "xc": 0.3, "a": 0.5, "xP": 0.75, "xs2": 2.0, "x0": -0.1, "x1": 2.1}
 
 
+def beam_attractors(g, hs, dpatch, wload, wsup):
+    """the mesh's refinement at the beam's two supports and its load point: spacing hs over
+    2 disk diameters dpatch (or the patches' half width and 2 hs beyond)"""
+    ext = max(2.0 * dpatch, 0.5 * max(wload, wsup) + 2 * hs)
+    return ((0.0, 0.0, hs, ext), (g["xs2"], 0.0, hs, ext), (g["xP"], g["H"], hs, ext))
+
+
 def beam_bcs(m, g, load="point", wload=0.0, wsup=0.0, pin="left", sup_pin_all=False):
     """the beam's supports and load on mesh m (any mesh of the rectangle; beam() below):
     fixed dofs, their values, the load vector, the two support and the load nodes"""
@@ -678,9 +685,8 @@ def beam(level, geom=None, E=1.0, nu=1.0 / 7.0, load="point", wload=0.0, wsup=0.
     g = dict(NOMINAL if geom is None else geom)
     hmax, dth, r1 = level
     hs = dpatch / (4.0 if hmax > 0.03 else 8.0)
-    ext = max(2.0 * dpatch, 0.5 * max(wload, wsup) + 2 * hs)
-    att = ((0.0, 0.0, hs, ext), (g["xs2"], 0.0, hs, ext), (g["xP"], g["H"], hs, ext))
-    key = (level, tuple(sorted(g.items())), hs, ext, quarter)
+    att = beam_attractors(g, hs, dpatch, wload, wsup)
+    key = (level, tuple(sorted(g.items())), att, quarter)
     if mesh_cache is not None and key in mesh_cache:
         m = mesh_cache[key]
     else:

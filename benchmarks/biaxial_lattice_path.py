@@ -72,11 +72,10 @@ def lefm_branches():
     path = os.path.join(ROOT, "benchmarks", "results", "fe_growth", "results.json")
     if not os.path.exists(path):
         return None
+    import fe_growth
     with open(path) as f:
         runs = json.load(f)["biaxial"]
-    r = min(runs, key=lambda r: r["da"])
-    n0, P = len(r["steps"]), np.array(r["path"])
-    right, left = P[n0 + 1:], P[n0::-1]
+    right, left = fe_growth.biaxial_branches(min(runs, key=lambda r: r["da"]))
     return right - right[0], left - left[0]
 
 
@@ -87,20 +86,6 @@ def crossed_kink(a, b, precrack, polyline, tip, axis, radius):
         crossed |= crack_path._crosses(a, b, p0, p1)
     crossed &= ~precrack
     return crack_path.kink(0.5 * (a[crossed] + b[crossed]), tip, axis, radius)
-
-
-def _polyline_distance(P, line):
-    """distance of the points P from the polyline, and the arc length of their nearest points"""
-    best, arc, s0 = np.full(len(P), np.inf), np.zeros(len(P)), 0.0
-    for p0, p1 in zip(line[:-1], line[1:]):
-        d = p1 - p0
-        ln = math.hypot(*d)
-        t = np.clip(((P - p0) @ d) / (ln * ln), 0.0, 1.0)
-        dist = np.hypot(*(P - p0 - t[:, None] * d[None, :]).T)
-        closer = dist < best
-        best[closer], arc[closer] = dist[closer], s0 + t[closer] * ln
-        s0 += ln
-    return best, arc
 
 
 def connected_kink(pos, pairs, precrack, line, tip, axis, radius, far=1.5, width=4096):
@@ -128,7 +113,7 @@ def connected_kink(pos, pairs, precrack, line, tip, axis, radius, far=1.5, width
 
     def d(e):
         if e not in dist:
-            dist[e] = _polyline_distance(mids[e][None, :], line)[0][0]
+            dist[e] = crack_path.polyline_distance(mids[e][None, :], line)[0][0]
         return dist[e]
 
     # breadth first, keeping the `width` chains nearest the line at each depth (every chain at L/d 88)

@@ -46,21 +46,13 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "python"))
 import beam_fe as fe  # noqa: E402
+import crack_path  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "benchmarks", "results", "fe_growth")
 E, NU = 1.0, 1.0 / 7.0
-
-
-def _seg_dist(P, A, B):
-    d = B - A
-    t = np.clip(((P - A) @ d) / (d @ d), 0.0, 1.0)
-    return np.hypot(*(P - A - t[:, None] * d[None, :]).T)
-
-
-def path_dist(P, path):
-    return np.min([_seg_dist(P, path[k], path[k + 1]) for k in range(len(path) - 1)], axis=0)
 
 
 def _rot90(v):
@@ -133,7 +125,7 @@ class CrackMesh:
             db = np.minimum.reduce([P[:, 0] - x0, x1 - P[:, 0], P[:, 1] - y0, y1 - P[:, 1]])
             keep &= db > 0.55 * hp
             # the band about the path: every path segment's diametral circle stays empty
-            keep &= path_dist(P, path) > 0.7 * hp
+            keep &= crack_path.polyline_distance(P, path)[0] > 0.7 * hp
             P, hp = P[keep], hp[keep]
             if len(P) == 0:
                 continue
@@ -236,12 +228,7 @@ def kink_of_path(path_from_tip, axis, radius, ds=None):
         n = max(1, int(math.ceil(ls[k] / ds)))
         t = (np.arange(n) + 0.5) / n
         pts.append(P[k][None, :] + t[:, None] * seg[k][None, :])
-    pts = np.vstack(pts)
-    v = pts - P[0]
-    v = v[np.hypot(v[:, 0], v[:, 1]) <= radius]
-    m = v.mean(0)
-    ax = np.array([math.cos(math.radians(axis)), math.sin(math.radians(axis))])
-    return math.degrees(math.atan2(ax[0] * m[1] - ax[1] * m[0], ax @ m))
+    return crack_path.kink(np.vstack(pts), P[0], axis, radius)[0]
 
 
 def _domains(da):
@@ -294,9 +281,7 @@ def grow_beam(kind, level, da, length=0.17, radius=0.15, log=None):
     g, bc, name = beam_problem(kind)
     hmax, dth, r1 = level
     dpatch = g.get("d", 1.0 / 88)
-    hs = dpatch / 4.0
-    ext = max(2.0 * dpatch, 0.5 * max(bc.get("wload", 0.0), bc.get("wsup", 0.0)) + 2 * hs)
-    att = ((0.0, 0.0, hs, ext), (g["xs2"], 0.0, hs, ext), (g["xP"], g["H"], hs, ext))
+    att = fe.beam_attractors(g, dpatch / 4.0, dpatch, bc.get("wload", 0.0), bc.get("wsup", 0.0))
     path = [np.array([g["xc"], 0.0]), np.array([g["xc"], g["a"]])]
     steps = []
     grown = 0.0
@@ -363,14 +348,19 @@ def grow_biaxial(level, da, length=0.06, radius=0.05, log=None):
                 + f", {2 * m.nn} dofs")
         path = [new_ends[0]] + path + [new_ends[1]]
         grown += da
-    n0 = len(steps)                        # path: the left branch's n0 points, the pre-crack's two tips, the right branch
-    right = np.array(path[n0 + 1:])        # from the pre-crack's right (upper) tip outwards
-    left = np.array(path[n0::-1])          # from the left tip outwards
+    out = {"da": da, "steps": steps, "path": [list(map(float, p)) for p in path],
+           "initial_mts_deg": [steps[0]["tip-1"]["mts_deg"], steps[0]["tip0"]["mts_deg"]]}
+    right, left = biaxial_branches(out)
     ax_r = math.degrees(math.atan2(t[1], t[0]))
-    kinks = [kink_of_path(right, ax_r, radius), kink_of_path(left, ax_r + 180.0, radius)]
-    return {"da": da, "steps": steps, "path": [list(map(float, p)) for p in path],
-            "kink_right_deg": kinks[0], "kink_left_deg": kinks[1],
-            "initial_mts_deg": [steps[0]["tip-1"]["mts_deg"], steps[0]["tip0"]["mts_deg"]]}
+    out.update(kink_right_deg=kink_of_path(right, ax_r, radius), kink_left_deg=kink_of_path(left, ax_r + 180.0, radius))
+    return out
+
+
+def biaxial_branches(run):
+    """a grown biaxial path's two branches, each from its pre-crack tip outwards: (right, left).
+    The path holds the left branch's points (one per step), the pre-crack's two tips, the right branch."""
+    n0, P = len(run["steps"]), np.asarray(run["path"], float)
+    return P[n0 + 1:], P[n0::-1]
 
 
 def extrapolated(values):

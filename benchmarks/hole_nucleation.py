@@ -110,7 +110,7 @@ def kirsch_hoop(theta):
     return (1.0 + 2.0 * np.cos(2.0 * theta)) / 3.0
 
 
-def roughness(xy, vals, R):
+def roughness(xy, vals):
     """the largest relative deviation, within 30 deg of the equator, of a measure's edge values from the
     smooth hole's hoop stress at the same angle, both scaled to their value at the equator"""
     th = np.arctan2(xy[:, 1], np.abs(xy[:, 0]))
@@ -141,7 +141,7 @@ def study(R, phi, ells):
     paper_edge = kdisk[edge] / math.sqrt(math.pi / 2.0)
     out = {"R": R, "phi": phi, "sigma_per_unit": sigma, "required_eps": 4.0 / 3.0 / R ** 2,
            "paper": {"dy": float(abs(mid[1])), "over_kirsch": float(K[p] / math.sqrt(math.pi / 2.0) / (3 * sigma)),
-                     "eps": roughness(x[edge], paper_edge, R)}}
+                     "eps": roughness(x[edge], paper_edge)}}
     cen, S = triangle_stress(x, lat, U)
     tree = cKDTree(cen)
     for ell in ells:
@@ -155,7 +155,7 @@ def study(R, phi, ells):
             vals[n] = major(coef[0:1])[0]
         q = int(np.argmax(vals))
         out[f"mls{ell:g}"] = {"dy": float(abs(x[edge[q], 1])), "over_kirsch": float(vals[q] / (3 * sigma)),
-                              "eps": roughness(x[edge], vals, R)}
+                              "eps": roughness(x[edge], vals)}
     return out
 
 

@@ -274,13 +274,15 @@ def report(args):
                                                value=r["value"], value_first=r["value_first"]))
     with open(os.path.join(RESULTS, "summary.json"), "w") as f:
         json.dump(out, f, indent=1)
-    figure(out, sizes)
+    growth = lefm_growth()
+    figure(out, sizes, growth)
     with open(os.path.join(RESULTS, "section.md"), "w") as f:
-        f.write("\n".join(section(out, sizes)) + "\n")
+        f.write("\n".join(section(out, sizes, growth)) + "\n")
 
 
-def section(out, sizes):
-    """REPORT.md's orientation section (benchmarks/report.py includes it)."""
+def section(out, sizes, growth):
+    """REPORT.md's orientation section (benchmarks/report.py includes it); growth: lefm_growth()'s
+    LEFM references, or None."""
     heads = " | ".join(f"phi = {phi}" for phi, _ in ANGLES)
     L = ["", "## Orientation", "",
          "The panels and the beam at the lattice angles phi = k pi/24, k = 0..4, with the exact "
@@ -309,7 +311,6 @@ def section(out, sizes):
                     cells.append(f"{p['value']:.4f} ({100 * p['vs_phi0']:+.1f}%; "
                                  f"{100 * (p['peak_over_first'] - 1):+.1f}%; {dev})")
                 L.append(f"| {scene.upper()} 4/22 | {pairs} | {Ld} | " + " | ".join(cells) + " |")
-    growth = lefm_growth()
     growth_note = ""
     if growth and growth["beam"]:
         gb = growth["beam"]
@@ -395,7 +396,7 @@ def section(out, sizes):
     return L
 
 
-def figure(out, sizes):
+def figure(out, sizes, growth):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -428,7 +429,6 @@ def figure(out, sizes):
     ax.axhspan(MTS_KINK - 5, MTS_KINK + 5, color="0.85", label="MTS -41.4 +/- 5 (MODEL.md 5.2)")
     ax.axhline(BEAM_KINK_MEASURED, color="k", lw=0.8,
                label=f"MTS of the measured K_II/K_I ({BEAM_KINK_MEASURED})")
-    growth = lefm_growth()
     for Ld, ls in (("88", "--"), ("176", ":")):
         if growth and Ld in growth["beam"]:
             ax.axhline(growth["beam"][Ld][0], color="tab:red", lw=0.9, ls=ls,

@@ -103,6 +103,21 @@ def signed_angle(axis, v):
     return math.degrees(math.atan2(axis[0] * v[1] - axis[1] * v[0], axis[0] * v[0] + axis[1] * v[1]))
 
 
+def polyline_distance(points, line):
+    """Distance of each point from the polyline, and the arc length along it of its nearest point."""
+    points, line = np.asarray(points, float), np.asarray(line, float)
+    best, arc, s0 = np.full(len(points), np.inf), np.zeros(len(points)), 0.0
+    for p0, p1 in zip(line[:-1], line[1:]):
+        d = p1 - p0
+        ln = math.hypot(d[0], d[1])
+        t = np.clip(((points - p0) @ d) / (ln * ln), 0.0, 1.0)
+        dist = np.hypot(*(points - p0 - t[:, None] * d[None, :]).T)
+        closer = dist < best
+        best[closer], arc[closer] = dist[closer], s0 + t[closer] * ln
+        s0 += ln
+    return best, arc
+
+
 def assign(r, tips):
     """Index of the nearest tip for every rupture."""
     p = np.column_stack([r["x"], r["y"]])
