@@ -83,6 +83,12 @@ bad_input(infinite_boundary_velocity "-var;cmd;fix w all brittle/boundary 1e400 
   "ERROR: Fix brittle/boundary: vx = 1e400 is not finite")
 bad_input(negative_infinite_boundary_velocity "-var;cmd;fix w all brittle/boundary NULL -1e400"
   "ERROR: Fix brittle/boundary: vy = -1e400 is not finite")
+bad_input(boundary_velocity_modify_frees_held "-var;cmd;if 1 then 'fix w all brittle/boundary 0.0 NULL' 'fix_modify w velocity NULL 0.0'"
+  "ERROR: Fix_modify w velocity: vx = NULL, but fix w holds vx \\(a held component stays held, a free one free\\)")
+bad_input(boundary_velocity_modify_not_finite "-var;cmd;if 1 then 'fix w all brittle/boundary 0.0 NULL' 'fix_modify w velocity 1e400 NULL'"
+  "ERROR: Fix brittle/boundary fix_modify velocity: vx = 1e400 is not finite")
+bad_input(boundary_velocity_modify_too_few "-var;cmd;if 1 then 'fix w all brittle/boundary 0.0 NULL' 'fix_modify w velocity 0.0'"
+  "ERROR: Fix_modify w velocity: expected 'velocity vx vy' \\(a velocity or NULL each\\)")
 bad_input(boundary_velocity_beyond_a_radius_per_step "-var;cmd;fix w all brittle/boundary 1e10 NULL"
   "ERROR: Fix w brittle/boundary: vx = 1e\\+10 moves the group 2e\\+07 disk radii per time step \\(0.001\\); at most 1 is possible")
 bad_input(infinite_timestep_fraction "-var;cmd;brittle/timestep 1e400"

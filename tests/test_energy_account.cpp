@@ -1,5 +1,6 @@
 // The energy account against exact answers: a bond stretched by held
-// disks stores exactly the work of its boundaries, a damped bond opening at
+// disks stores exactly the work of its boundaries (with the kinetic energy
+// of the disk they set moving, and take again when they stop it), a damped bond opening at
 // a constant rate dissipates exactly c v^2 t, and a spinning disc has the
 // kinetic energy of a disc.
 #include "lammps_session.h"
@@ -43,6 +44,7 @@ void two_disks(LammpsSession &s, double v, double damp)
         "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.001\n"
         "compute E all brittle/energy\n"
         "variable ebond equal c_E[1]\nvariable damped equal c_E[4]\nvariable work equal c_E[6]\n"
+        "variable ke equal c_E[2]\nvariable E equal c_E\n"
         "variable fx equal f_pull[1]\n"
         "thermo_style custom step c_E c_E[1] c_E[4] c_E[6] f_pull[1]\nthermo 100");
 }
@@ -61,11 +63,12 @@ TEST(EnergyAccount, BoundaryWorkOfAStretchedBondIsItsEnergy)
   s.cmd("run 1000");
   const double stretch = v * 1000 * 0.001;
   const double exact = 0.5 * kn() * stretch * stretch;
-  std::printf("stretched bond: work %.12g, bond energy %.12g, exact %.12g; reaction %.10g vs "
+  const double kick = 0.5 * 1.0 * v * v;    // disk 2 (m = 1) set moving at v by its boundary
+  std::printf("stretched bond: work %.12g, bond energy %.12g + kick %.12g, exact %.12g; reaction %.10g vs "
               "-kn u = %.10g\n",
-              s.equal_variable("work"), s.equal_variable("ebond"), exact, s.equal_variable("fx"),
+              s.equal_variable("work"), s.equal_variable("ebond"), kick, exact, s.equal_variable("fx"),
               -kn() * stretch);
-  EXPECT_NEAR(s.equal_variable("work") / exact, 1.0, 1e-9);    // trapezoid rule is exact here
+  EXPECT_NEAR(s.equal_variable("work") / (exact + kick), 1.0, 1e-9);    // trapezoid rule is exact here
   EXPECT_NEAR(s.equal_variable("ebond") / exact, 1.0, 1e-9);
   EXPECT_NEAR(s.equal_variable("fx") / (-kn() * stretch), 1.0, 1e-9);
 
@@ -78,7 +81,32 @@ TEST(EnergyAccount, BoundaryWorkOfAStretchedBondIsItsEnergy)
   std::remove("boundary_test.restart");
   EXPECT_EQ(s.equal_variable("work"), work);
   s.cmd("run 1000");
-  EXPECT_NEAR(s.equal_variable("work") / (4.0 * exact), 1.0, 1e-9);    // twice the stretch
+  EXPECT_NEAR(s.equal_variable("work") / (4.0 * exact + kick), 1.0, 1e-9);    // twice the stretch
+}
+
+// fix_modify velocity stops the pulled disk and starts it again: the account
+// goes on, each change of velocity booked as the kinetic energy it gives
+TEST(EnergyAccount, BoundaryVelocityChangeKeepsTheAccount)
+{
+  LammpsSession s;
+  const double v = 0.01;
+  two_disks(s, v, 0.0);
+  s.cmd("run 0");
+  const double e0 = s.equal_variable("E");
+  s.cmd("run 1000\nfix_modify pull velocity 0.0 0.0\nrun 1000");
+  const double stretch = v * 1000 * 0.001, kick = 0.5 * v * v;
+  const double stored = 0.5 * kn() * stretch * stretch;
+  std::printf("stopped: work %.12g, bond energy %.12g (exact %.12g), kinetic %.3g\n", s.equal_variable("work"),
+              s.equal_variable("ebond"), stored, s.equal_variable("ke"));
+  EXPECT_NEAR(s.equal_variable("work") / stored, 1.0, 1e-9);    // the kick is taken back
+  EXPECT_NEAR(s.equal_variable("ebond") / stored, 1.0, 1e-9);   // held at rest: nothing moves
+  EXPECT_NEAR(s.equal_variable("fx") / (-kn() * stretch), 1.0, 1e-9);
+  // pulled back the other way at 2v over 500 steps: unstretched, moving at -2v
+  s.cmd("fix_modify pull velocity " + num(-2.0 * v) + " 0.0\nrun 500");
+  // (the energy given back cancels the stored one: round-off on its scale)
+  EXPECT_NEAR(s.equal_variable("ebond"), 0.0, 1e-9 * stored);
+  EXPECT_NEAR(s.equal_variable("work"), 4.0 * kick, 1e-9 * stored);
+  EXPECT_NEAR(s.equal_variable("E") - e0, 0.0, 1e-9 * stored);    // the balance holds
 }
 
 TEST(EnergyAccount, DampedBondOpeningSteadilyDissipatesCVSquaredT)
@@ -96,7 +124,7 @@ TEST(EnergyAccount, DampedBondOpeningSteadilyDissipatesCVSquaredT)
               stored + dissipated);
   EXPECT_NEAR(s.equal_variable("damped") / dissipated, 1.0, 1e-9);
   // the damping force is constant, the elastic one linear: trapezoid-exact
-  EXPECT_NEAR(s.equal_variable("work") / (stored + dissipated), 1.0, 1e-9);
+  EXPECT_NEAR(s.equal_variable("work") / (stored + dissipated + 0.5 * v * v), 1.0, 1e-9);    // + the kick
 }
 
 TEST(EnergyAccount, SpinningDiscHasDiscKineticEnergy)

@@ -32,9 +32,7 @@ FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
                       "'fix ID group brittle/boundary vx vy' (a velocity or NULL each)");
   for (int c = 0; c < 2; c++) {
     held[c] = strcmp(arg[3 + c], "NULL") != 0;
-    velocity[c] = held[c] ? utils::numeric(FLERR, arg[3 + c], false, lmp) : 0.0;
-    if (!std::isfinite(velocity[c]))
-      BrittleHost::all(error, FLERR, "Fix brittle/boundary: v{} = {} is not finite", c ? 'y' : 'x', arg[3 + c]);
+    velocity[c] = held[c] ? parse_velocity(arg[3 + c], c, "") : 0.0;
     reaction[c] = 0.0;
   }
   if (!held[0] && !held[1])
@@ -47,6 +45,15 @@ FixBrittleBoundary::FixBrittleBoundary(LAMMPS *lmp, int narg, char **arg) :
   dynamic_group_allow = 0;
 }
 
+// a held component's velocity; command names the fix_modify form in errors
+double FixBrittleBoundary::parse_velocity(const char *word, int c, const char *command)
+{
+  const double v = utils::numeric(FLERR, word, false, lmp);
+  if (!std::isfinite(v))
+    BrittleHost::all(error, FLERR, "Fix brittle/boundary{}: v{} = {} is not finite", command, c ? 'y' : 'x', word);
+  return v;
+}
+
 int FixBrittleBoundary::setmask()
 {
   return POST_FORCE | MIN_POST_FORCE;
@@ -57,12 +64,36 @@ int FixBrittleBoundary::setmask()
 // has to set it
 void FixBrittleBoundary::init()
 {
+  // a data file's account of this fix ID, at the first run after read_data
+  // (before the velocities are set, whose kick it does not hold)
+  std::array<double, 4> account;
+  if (FixBrittleState *store = FixBrittleState::of(lmp))
+    if (store->take_boundary(id, account)) restore_account(account);
+  set_velocities();
+}
+
+// setting a held velocity changes the group's kinetic energy: an impulse of
+// the boundary, so its work (zero when the velocities are already the held
+// ones, as after a restart, or in a run that goes on)
+void FixBrittleBoundary::set_velocities()
+{
   double **v = atom->v;
   const int *mask = atom->mask;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  double kick = 0.0, all;
   for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
+    if (mask[i] & groupbit) {
+      const double m = rmass ? rmass[i] : mass[type[i]];
       for (int c = 0; c < 2; c++)
-        if (held[c]) v[i][c] = velocity[c];
+        if (held[c]) {
+          kick += 0.5 * m * (velocity[c] * velocity[c] - v[i][c] * v[i][c]);
+          v[i][c] = velocity[c];
+        }
+    }
+  MPI_Allreduce(&kick, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  work_done += all;
 }
 
 // a held component that moves the group by more than a disk radius in
@@ -81,10 +112,6 @@ void FixBrittleBoundary::setup(int)
                  "step ({}); at most 1 is possible (|v| dt <= r = {})",
                  id, c ? 'y' : 'x', velocity[c], std::fabs(velocity[c]) * update->dt / all,
                  update->dt, all);
-  // a data file's account of this fix ID, at the first run after read_data
-  std::array<double, 4> account;
-  if (FixBrittleState *store = FixBrittleState::of(lmp))
-    if (store->take_boundary(id, account)) restore_account(account);
   // continuing a restart (or data) file with its forces (fix brittle/continue):
   // the reaction and power are the checkpointed step's, as in the straight run
   hold(false, !(restored && FixBrittleContinue::continues_restart(lmp)));
@@ -128,6 +155,33 @@ void FixBrittleBoundary::hold(bool count_work, bool book)
   reaction[1] = all[1];
   if (count_work) work_done += 0.5 * update->dt * (power + all[2]);
   power = all[2];
+}
+
+// fix_modify ID velocity vx vy: the held components' new velocities, set
+// at the next run's init (their kick counted there); a held component stays
+// held and a free one free, so the reaction keeps its meaning. The power of
+// the last force computation is the reaction's at the new velocity, so the
+// trapezoid rule of the next step counts only the motion that step makes.
+int FixBrittleBoundary::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "velocity") != 0) return 0;
+  if (narg < 3)
+    BrittleHost::all(error, FLERR, "Fix_modify {} velocity: expected 'velocity vx vy' (a velocity or NULL each)", id);
+  double v[2];
+  for (int c = 0; c < 2; c++) {
+    const bool is_null = strcmp(arg[1 + c], "NULL") == 0;
+    if (is_null == (bool) held[c])
+      BrittleHost::all(error, FLERR,
+                       "Fix_modify {} velocity: v{} = {}, but fix {} {} v{} (a held component stays held, a free one free)",
+                       id, c ? 'y' : 'x', arg[1 + c], id, held[c] ? "holds" : "leaves free", c ? 'y' : 'x');
+    v[c] = is_null ? 0.0 : parse_velocity(arg[1 + c], c, " fix_modify velocity");
+  }
+  power = 0.0;
+  for (int c = 0; c < 2; c++) {
+    velocity[c] = v[c];
+    if (held[c]) power -= reaction[c] * velocity[c];
+  }
+  return 3;
 }
 
 double FixBrittleBoundary::compute_vector(int n)

@@ -5,6 +5,9 @@
    be a frictionless moving wall); the force on a held component is
    removed, as fix setforce does, and the boundary's work
    W = integral of -(force removed) . v dt is accumulated.
+   fix_modify ID velocity vx vy changes the velocities between runs with
+   the account kept; the kinetic energy the group gains or loses when its
+   velocities are set is the boundary's work too.
    Global vector: reaction fx, fy (force of the body on the group, as
    fix setforce reports it) and the work W.
 ------------------------------------------------------------------------- */
@@ -36,6 +39,7 @@ class FixBrittleBoundary : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  int modify_param(int, char **) override;
 
   double work() const { return work_done; }
   // work, power and reaction, as restart files keep them (data files, brittle_energy_data.h)
@@ -53,6 +57,8 @@ class FixBrittleBoundary : public Fix {
   double work_done;
 
   void hold(bool count_work, bool book = true);
+  double parse_velocity(const char *word, int c, const char *command);
+  void set_velocities();
 };
 
 }    // namespace LAMMPS_NS
