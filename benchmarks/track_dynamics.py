@@ -92,22 +92,31 @@ def common_prefix(exact, run, recs_run):
     return n, (exact[n] if n < len(exact) else None), (run[n] if n < len(run) else None)
 
 
-# the beam's hold protocol (examples/beam/in.beam -var hold 1): the load point stops at the
-# first rupture, one bond breaks per check (rule worst), checks far enough apart for the
-# beam to come to rest: 4000 steps at L/d 44, in proportion to the wave transit time
-def hold_every(Ld):
-    return int(round(4000 * Ld / 44.0))
+# the hold protocols (-var hold 1): one bond breaks per check (rule worst), checks far
+# enough apart for the body to come to rest, in proportion to the wave transit time:
+# - the beam (examples/beam/in.beam): the load point stops at the first rupture; 4000 steps
+#   at L/d 44 (about 20 transits of the height L; drag 0.16/transit, the deck's default);
+# - the MT panel (examples/tension-panel/in.panel): the top stops at each rupture and the
+#   loading resumes when a check breaks nothing; 3000 steps at L/d 44 (about 5 transits of
+#   the height 3L), with a drag of 1/transit while held (PANEL_HOLD_VISC)
+PANEL_HOLD_VISC = 1
+
+
+def hold_every(Ld, scene="beam"):
+    return int(round((4000 if scene == "beam" else 3000) * Ld / 44.0))
 
 
 def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol="standard", every=None):
     """one run of a deck in tmp (files named after name, default the solver); mpi: the
-    command that starts ranks, e.g. [mpiexec, "-np", "2"]; protocol hold: the beam's
-    (dynamic runs only)"""
+    command that starts ranks, e.g. [mpiexec, "-np", "2"]; protocol hold: the deck's
+    hold protocol (dynamic runs only)"""
     name = name or solver
     result, rup = os.path.join(tmp, f"{name}.json"), os.path.join(tmp, f"{name}.rup")
     v = {"Ld": Ld, "phi": phi, "pairs": "track", "solver": solver, "result": result, "ruptures": rup}
     if scene == "mt":
         v.update(scene="mt", aL="4/22", drop=0.3)
+        if protocol == "hold" and solver == "dynamic":
+            v.update(hold=1, rule="worst", every=every or hold_every(Ld, scene), visc=PANEL_HOLD_VISC)
     else:
         # the beam rings under its point load: loaded over 160 transits, the
         # slower of benchmarks/sweep.py's two rates (examples/beam/README.md)
@@ -147,7 +156,7 @@ def section(rows):
         gaps = [p["path_gap_d"] for p in r["fronts"].values() if p.get("path_gap_d") is not None]
         kink = (f"{r['kink_dynamic_deg']} / {r['kink_exact_deg']}" if r["scene"] == "beam" else "-")
         name = f"{r['scene']} L/d {r['Ld']} phi {r['phi']}" + (
-            f" (hold, every {r.get('every') or hold_every(r['Ld'])})" if r.get("protocol") == "hold" else "")
+            f" (hold, every {r.get('every') or hold_every(r['Ld'], r['scene'])})" if r.get("protocol") == "hold" else "")
         L.append(f"| {name} | {r['value_first_dynamic']:.5f} | "
                  f"{r['value_first_exact']:.5f} | {100 * r['first_error']:+.3f}% | {r['same']}/{r['exact_ruptures']} | "
                  f"{max(gaps):.2f} | {kink} | {r['wall_dynamic_s']:.0f} |" if gaps else
@@ -198,9 +207,11 @@ def main():
     ap.add_argument("--scenes", nargs="+", default=["mt", "beam"])
     ap.add_argument("--launcher", default=os.path.join(ROOT, "build", "lmp_brittle"))
     ap.add_argument("--protocol", choices=["standard", "hold"], default="standard",
-                    help="hold: the beam's load point stops at the first rupture, one bond per check "
-                         "(in.beam -var hold 1, rule worst, every 4000 (L/d)/44)")
-    ap.add_argument("--every", type=int, default=None, help="hold: the check interval (default 4000 (L/d)/44)")
+                    help="hold: the deck's hold protocol, one bond per check (-var hold 1, rule worst; "
+                         "the beam's load point stops at the first rupture, every 4000 (L/d)/44; the "
+                         "panel's top stops at each rupture, every 3000 (L/d)/44, drag 1/transit while held)")
+    ap.add_argument("--every", type=int, default=None,
+                    help="hold: the check interval (default beam 4000 (L/d)/44, panel 3000 (L/d)/44)")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     out = os.path.join(RESULTS, "runs.jsonl")
@@ -232,7 +243,7 @@ def main():
                     qs["ratio"], dyn["ratio_first"])
                 first_err = first_d / first_q - 1.0
                 row = {"scene": scene, "Ld": Ld, "phi": phi, "protocol": args.protocol,
-                       "every": (args.every or hold_every(Ld)) if args.protocol == "hold" else None,
+                       "every": (args.every or hold_every(Ld, scene)) if args.protocol == "hold" else None,
                        "value_first_exact": first_q,
                        "value_first_dynamic": first_d, "first_error": first_err, "fronts": per,
                        "same": same, "exact_ruptures": total, "run_ruptures": len(dyn_recs),

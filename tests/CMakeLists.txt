@@ -425,6 +425,17 @@ if(python_found)
     ENVIRONMENT "BRITTLE_DEM_LIB=$<TARGET_FILE:brittledem>" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
+# dump no leaves out the lattice file, so the deck skips the crack-face check that reads it
+# (it stopped with a Python traceback and MPI_ABORT before)
+set(bx ${CMAKE_CURRENT_BINARY_DIR}/biaxial_dump_no)
+add_test(NAME example_biaxial_dump_no_skips_face_check
+  COMMAND ${LMP} -log none -in in.biaxial -var Ld 11 -var solver quasistatic -var dump no
+          -var ruptures ${bx}.rup -var series ${bx}.series -var bonds ${bx}.bonds -var lattice ${bx}.lattice
+          -var kinkfile ${bx}.kink.inc -var pathfile ${bx}.path.json
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/biaxial)
+set_tests_properties(example_biaxial_dump_no_skips_face_check PROPERTIES
+  PASS_REGULAR_EXPRESSION "biaxial: crack faces: largest overlap none d .* over none bonds")
+
 # fix brittle/break skip yes: the same ruptures and results as checking every time
 if(python_found)
   add_test(NAME check_skip_changes_nothing
@@ -439,6 +450,14 @@ if(python_found)
     add_test(NAME panel_reference_${case}
       COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_panel_reference.py ${LMP} ${CMAKE_SOURCE_DIR} ${case})
   endforeach()
+endif()
+
+# the panel's hold protocol follows the exact quasi-static growth where the
+# standard run leaves it (issue 14's dynamics bar), on 1 and 2 ranks
+if(python_found)
+  add_test(NAME panel_hold_follows_exact_growth
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_panel_hold.py ${LMP} ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(panel_hold_follows_exact_growth PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
 # the continuum crack-growth reference (benchmarks/fe_growth.py): its cut mesh in an exact
