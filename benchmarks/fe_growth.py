@@ -33,6 +33,7 @@ Cases:
     /usr/bin/python3 benchmarks/fe_growth.py            # everything, ~10 min on one core
     /usr/bin/python3 benchmarks/fe_growth.py --quick    # da 0.02 and 0.01 only
     /usr/bin/python3 benchmarks/fe_growth.py --report   # section.md from the stored results
+    /usr/bin/python3 benchmarks/fe_growth.py --branch   # straight MTS branches (branch.json), 10 s
 Writes benchmarks/results/fe_growth/results.json and section.md (REPORT.md's section).
 """
 import argparse
@@ -318,21 +319,12 @@ def biaxial_problem(alpha_deg=60.0, aL=0.41):
 
 
 def grow_biaxial(level, da, length=0.06, radius=0.05, log=None):
-    hmax, dth, r1 = level
     c, t, aL, ex, ey = biaxial_problem()
     path = [c - 0.5 * aL * t, c + 0.5 * aL * t]
     steps = []
     grown = 0.0
     while grown < length - 1e-12:
-        m = CrackMesh((0.0, 1.0, 0.0, 1.0), path, (0, len(path) - 1), hmax, dth, r1)
-        K = fe.stiffness(m, E, NU)
-        X = m.X
-        tol = 1e-12
-        lr = np.where((np.abs(X[:, 0]) < tol) | (np.abs(X[:, 0] - 1) < tol))[0]
-        bt = np.where((np.abs(X[:, 1]) < tol) | (np.abs(X[:, 1] - 1) < tol))[0]
-        fixed = np.r_[2 * lr, 2 * bt + 1]
-        vals = np.r_[ex * (X[lr, 0] - 0.5), ey * (X[bt, 1] - 0.5)]
-        u, _ = fe.solve(K, np.zeros(2 * m.nn), fixed, vals)
+        m, u = solve_biaxial(path, level, ex, ey)
         row = {"grown": grown, "dofs": 2 * m.nn}
         new_ends = []
         for end in (0, -1):
@@ -354,6 +346,47 @@ def grow_biaxial(level, da, length=0.06, radius=0.05, log=None):
     ax_r = math.degrees(math.atan2(t[1], t[0]))
     out.update(kink_right_deg=kink_of_path(right, ax_r, radius), kink_left_deg=kink_of_path(left, ax_r + 180.0, radius))
     return out
+
+
+def solve_biaxial(path, level, ex, ey):
+    """the plate with the crack polyline path under the walls' homogeneous strain (ex, ey):
+    its mesh and displacements"""
+    hmax, dth, r1 = level
+    m = CrackMesh((0.0, 1.0, 0.0, 1.0), path, (0, len(path) - 1), hmax, dth, r1)
+    K = fe.stiffness(m, E, NU)
+    X = m.X
+    tol = 1e-12
+    lr = np.where((np.abs(X[:, 0]) < tol) | (np.abs(X[:, 0] - 1) < tol))[0]
+    bt = np.where((np.abs(X[:, 1]) < tol) | (np.abs(X[:, 1] - 1) < tol))[0]
+    fixed = np.r_[2 * lr, 2 * bt + 1]
+    vals = np.r_[ex * (X[lr, 0] - 0.5), ey * (X[bt, 1] - 0.5)]
+    u, _ = fe.solve(K, np.zeros(2 * m.nn), fixed, vals)
+    return m, u
+
+
+def straight_branches(level, lengths_d, Ld=88, log=None):
+    """The biaxial pre-crack with a straight branch of length l (in d = L/Ld) at the MTS
+    angle of pure mode II (-70.53 deg) from each tip: K_I, K_II at the branch tips. A crack
+    that followed LEFM would have turned already; a straight branch shows what a tip that
+    holds its initial direction for l reads (K_II/K_I builds up with the plate's non-singular
+    stress: its sqrt(l) term, absent from the first-order kink functions)."""
+    c, t, aL, ex, ey = biaxial_problem()
+    rows = []
+    for ell in lengths_d:
+        s = ell / Ld
+        a, b = c - 0.5 * aL * t, c + 0.5 * aL * t
+        path = [a + s * _turn(-t, -70.5288), a, b, b + s * _turn(t, -70.5288)]
+        m, u = solve_biaxial(path, level, ex, ey)
+        row = {"l_d": ell}
+        for end, name in ((-1, "upper"), (0, "lower")):
+            KI, KII, spread, _ = m.k_at(u, end, _domains(s), 1.0)
+            row[name] = {"KI": KI, "KII": KII, "ratio": KII / KI, "mts_deg": fe.mts_deg(KI, KII), "ratio_spread": spread}
+        rows.append(row)
+        if log:
+            log(f"biaxial, straight branch of {ell} d at -70.53 deg (L/d {Ld}): K_I {row['upper']['KI']:.4f} "
+                f"K_II {row['upper']['KII']:+.4f}, K_II/K_I {row['upper']['ratio']:+.4f} (MTS {row['upper']['mts_deg']:+.2f} deg); "
+                f"lower tip K_II/K_I {row['lower']['ratio']:+.4f}")
+    return rows
 
 
 def biaxial_branches(run):
@@ -443,6 +476,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="da 0.02 and 0.01 L only")
     ap.add_argument("--report", action="store_true", help="only write section.md from the stored results")
+    ap.add_argument("--branch", action="store_true",
+                    help="only the biaxial plate's straight MTS branches of 0.5-6 d at L/d 88 (branch.json)")
     ap.add_argument("--out", default=OUT)
     args = ap.parse_args()
     if args.report:
@@ -456,6 +491,13 @@ def main():
         print(s + f"  [{time.time() - t0:.0f} s]", flush=True)
 
     level = (0.04, math.pi / 12, 2.5e-4)
+    if args.branch:
+        rows = straight_branches(level, (0.5, 1, 2, 3, 4, 6), log=log)
+        os.makedirs(args.out, exist_ok=True)
+        with open(os.path.join(args.out, "branch.json"), "w") as fh:
+            json.dump({"level": level, "Ld": 88, "rows": rows}, fh, indent=1, default=float)
+        print(f"wrote {os.path.join(args.out, 'branch.json')}")
+        return
     das = (0.02, 0.01) if args.quick else (0.02, 0.01, 0.005)
     res = {"units": "L = 1, E = 1, nu = 1/7, plane stress", "level": level, "da": das}
     res["verify"] = []
