@@ -169,7 +169,8 @@ def section(rows):
             if f["same"] < f["exact"] and f["exact_next"] and f["run_next"]:
                 shared = "the neighbouring exit of the same tip triangle, " if set(f["exact_next"]) & set(f["run_next"]) else ""
                 splits.append(f"{r['scene']} L/d {r['Ld']} phi {r['phi']}"
-                              + ("" if r.get("protocol", "standard") == "standard" else f" ({r['protocol']})")
+                              + ("" if r.get("protocol", "standard") == "standard"
+                                 else f" ({r['protocol']}, every {r.get('every') or hold_every(r['Ld'], r['scene'])})")
                               + f" ({side} front) follows the exact growth for {f['same']} ruptures, then takes "
                               + f"{shared}{f['run_next'][0]}-{f['run_next'][1]} against {f['exact_next'][0]}-{f['exact_next'][1]}")
     L += ["", "The beam's crack grows unstably from its first rupture (every exact event needs a lower load "
@@ -183,9 +184,11 @@ def section(rows):
           "some events). Each check breaks the most loaded bond after the body has come to rest. In a linear "
           "lattice the most loaded bond does not depend on the load, so "
           "the run follows the exact growth wherever that growth's load falls or rises; its "
-          "first rupture's load is the load / (K_tt/K_IC) at the check that found it. Where a tip's two exits are "
-          "nearly tied, the run's K (the lattice at rest to a residual, not exactly, or still moving) can pick "
-          "the other" + (": " + "; ".join(splits) if splits else "") + ".", "",
+          "first rupture's load is the load / (K_tt/K_IC) at the check that found it. Where the run's K is not "
+          "the exact one (the lattice still ringing from the ruptures, or at rest only to a residual), a tip "
+          "can take the other exit; at MT L/d 44, phi PI/12 the MTS angle the moving tip reads swings from "
+          "-1.2 to +3.2 deg between checks, and the ideal line it carries drifts 0.25 d sideways before the "
+          "split, which 40, 80 and 160 transits alike give and a hold of 2.6 transits too, not one of 5 or 10" + (": " + "; ".join(splits) if splits else "") + ".", "",
           "Raw lines: [`benchmarks/results/track_dynamics/runs.jsonl`](benchmarks/results/track_dynamics/runs.jsonl); "
           "the rupture files of both solvers per case beside it."]
     return L

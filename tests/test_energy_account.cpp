@@ -209,3 +209,24 @@ TEST(EnergyAccount, BalanceThroughRuptureIsSecondOrderInTheTimeStep)
     }
   }
 }
+
+// A run that ends at a check that broke bonds: the next run's setup
+// recomputes the forces without them, so the half kick with their forces
+// that a single run gives does not come, and their release is booked anew
+// at that setup (fix brittle/break rebook_at_run_start). The panel's hold
+// protocol ends a run at every rupture and stops and restarts the top
+// (fix_modify velocity): the account must close as a single run's does
+// (it was off by 1.7% of the work before).
+TEST(EnergyAccount, BalanceHoldsAcrossRunsEndedByRuptures)
+{
+  LammpsSession s;
+  s.cmd("variable Ld index 11\nvariable scene index mt\nvariable hold index 1\nvariable rule index worst\n"
+        "variable every index 700");
+  s.lmp->input->file(BRITTLE_SOURCE_DIR "/examples/tension-panel/in.panel");
+  s.cmd("variable broke equal f_break[2]-${nprecut}");
+  const double balance = s.equal_variable("balance"), broke = s.equal_variable("broke");
+  std::printf("hold protocol, L/d 11: %.0f ruptures, each ending a run; balance %.3e of the boundary work\n",
+              broke, balance);
+  EXPECT_GT(broke, 10.0);
+  EXPECT_LT(std::fabs(balance), 1e-5);
+}

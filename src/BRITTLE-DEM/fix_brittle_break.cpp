@@ -18,6 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_brittle_continue.h"
 #include "fix_brittle_state.h"
 #include "force.h"
 #include "memory.h"
@@ -389,6 +390,7 @@ void FixBrittleBreak::setup(int)
                         "steps only, but another fix brittle/break checks at another interval: give them the "
                         "same N, or use timing check");
   }
+  rebook_at_run_start();
   skip_ready = false;    // until this check sets the bound
   check(Pass::SETUP);
   if (!lattice_checked) warn_about_lattice();    // once: the pre-crack is in by then
@@ -746,6 +748,12 @@ void FixBrittleBreak::check(Pass pass, bigint step)
   if (tips) book_tip_advances(breaks);
   if (at_crossing) take_back_late_impulse(breaks);
   book_half_step(breaks);
+  if (!breaks.empty()) {
+    break_disks.clear();
+    for (const Rupture &r : breaks) break_disks.insert(break_disks.end(), {r.a, r.b});
+    force_sq_at_break = force_sq_of(break_disks);
+    rebook_pending = true;
+  }
   apply(breaks);
   const double nbreak = (double) breaks.size();
   stats[0] = all[0] - nbreak;
@@ -872,6 +880,7 @@ void FixBrittleBreak::break_bonds(const std::vector<Rupture> &breaks)
   if (!bond) init();
   state.bind(lmp);
   apply(breaks);
+  rebook_pending = false;    // no half kick follows these: nothing to rebook
   if (!breaks.empty()) {
     released_before = released_total;
     break_step = update->ntimestep;
@@ -1010,6 +1019,7 @@ std::vector<FixBrittleBreak::LostLoads> FixBrittleBreak::lost_loads(const std::v
 
 void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
 {
+  half_kick_booked = 0.0;
   if (breaks.empty() || !atom->omega_flag || !atom->rmass_flag || !atom->radius_flag) return;
   double **v = atom->v, **omega = atom->omega;
   const double half_dt = 0.5 * update->dt;
@@ -1031,8 +1041,54 @@ void FixBrittleBreak::book_half_step(std::vector<Rupture> &breaks)
         ((f[k][0] * c.fx + f[k][1] * c.fy) / m + (torque ? torque[k][2] * c.torque / inertia : 0.0));
   }
   MPI_Allreduce(mine.data(), all.data(), (int) all.size(), MPI_DOUBLE, MPI_SUM, world);
-  for (size_t q = 0; q < breaks.size(); q++)
+  for (size_t q = 0; q < breaks.size(); q++) {
     breaks[q].released -= all[2 * q] + all[2 * q + 1];
+    half_kick_booked += all[2 * q] + all[2 * q + 1];
+  }
+}
+
+// (on every rank) the sum over the owned disks among 'disks' (atom IDs,
+// each counted once) of |f|^2/m + tau^2/I: their part of the modified
+// energy's term (compute brittle/energy's 7th) without its -dt^2/8
+double FixBrittleBreak::force_sq_of(const std::vector<tagint> &disks) const
+{
+  if (!atom->rmass_flag || !atom->radius_flag) return 0.0;
+  std::vector<int> seen;
+  double mine = 0.0, all = 0.0;
+  double **f = atom->f, **torque = atom->torque;
+  for (tagint id : disks) {
+    const int k = atom->map(id);
+    if (k < 0 || k >= atom->nlocal || std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
+    seen.push_back(k);
+    const double m = atom->rmass[k];
+    mine += (f[k][0] * f[k][0] + f[k][1] * f[k][1]) / m +
+        (torque ? torque[k][2] * torque[k][2] / disc_inertia(m, atom->radius[k]) : 0.0);
+  }
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   a run that ended at a check that broke bonds: its ruptures were booked
+   for the half kick with their forces that starts the next step
+   (book_half_step), but the next run's setup computed the forces without
+   them (LAMMPS recomputes them; only a restart or data file continued by
+   fix BRITTLE/CONTINUE puts the checkpointed ones back). So that half kick
+   does not come: the rupture releases what the account loses at this
+   setup instead, the bond's energy and the change of the modified energy
+   velocity Verlet conserves (its -dt^2/8 sum |f|^2/m + tau^2/I, over the
+   disks whose forces changed).
+------------------------------------------------------------------------- */
+
+void FixBrittleBreak::rebook_at_run_start()
+{
+  if (!rebook_pending || break_step != update->ntimestep) return;
+  rebook_pending = false;
+  if (FixBrittleContinue::continues_restart(lmp)) return;
+  const double dt = update->dt;
+  released_total += half_kick_booked + 0.125 * dt * dt * (force_sq_of(break_disks) - force_sq_at_break);
+  break_step = -1;    // counted from now: no half kick with the bonds' forces follows
+  stats[4] = released_total;
 }
 
 /* ----------------------------------------------------------------------

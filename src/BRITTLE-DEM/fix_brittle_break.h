@@ -164,6 +164,12 @@ class FixBrittleBreak : public Fix {
   double released_total;
   double released_before;    // released_total before the check of break_step
   bigint break_step;
+  // a run that ends at a check that broke bonds (rebook_at_run_start): what
+  // book_half_step took from their release, and their disks' sum of
+  // |f|^2/m + tau^2/I at the check
+  bool rebook_pending = false;
+  double half_kick_booked = 0.0, force_sq_at_break = 0.0;
+  std::vector<tagint> break_disks;
 
   // the pair constants of the last disk diameter and bond type a check used
   struct PairCache {
@@ -189,6 +195,8 @@ class FixBrittleBreak : public Fix {
   std::vector<Rupture> gather(const std::vector<Rupture> &mine);
   void apply(const std::vector<Rupture> &breaks);
   void book_half_step(std::vector<Rupture> &breaks);
+  double force_sq_of(const std::vector<tagint> &disks) const;
+  void rebook_at_run_start();
   void take_back_late_impulse(std::vector<Rupture> &breaks);
   // an owned end of a bond to break: the elastic loads it loses
   struct LostLoads {
