@@ -426,9 +426,10 @@ def write_report(rows, every, orders, figs, results, out, static=(), qs=()):
         plain = [r for r in qs if r.get("lattice_factor") in (None, "none")]
         L += quasistatic_section(plain, every, static, results, rel)
         L += lattice_factor_section(qs)
-    # sections that other studies write: benchmarks/lefm_limit.py report, orientation.py report, fe_growth.py, hole_facets.py,
+    # sections that other studies write: benchmarks/lefm_limit.py report, orientation.py report, fe_growth.py,
+    # kink_functions.py, hole_facets.py,
     # kinked_tips.py, hole_nucleation.py, track_dynamics.py report, timestep_convergence.py report, check_skip.py
-    for study in ("lefm_limit", "orientation", "fe_growth", "lattice_path", "kinked_tips", "hole_facets",
+    for study in ("lefm_limit", "orientation", "fe_growth", "kink_functions", "lattice_path", "kinked_tips", "hole_facets",
                   "hole_nucleation", "track_dynamics", "timestep", "check_skip"):
         path = os.path.join(ROOT, "benchmarks", "results", study, "section.md")
         if os.path.exists(path):
