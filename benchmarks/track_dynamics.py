@@ -16,6 +16,7 @@ writes (benchmarks/results/track_dynamics/runs.jsonl):
 - the beam: the kink over 0.15 L of both (python/crack_path.py).
 
     /usr/bin/python3 benchmarks/track_dynamics.py [--sizes 22 44] [--angles 0 PI/6] [--scenes mt beam] [--launcher build/lmp_brittle]
+        [--protocol hold [--every N]]    # the decks' hold protocols (-var hold 1), the load held at rest between checks
     /usr/bin/python3 benchmarks/track_dynamics.py report    # section.md for REPORT.md (benchmarks/report.py)
 """
 import argparse
