@@ -8,8 +8,9 @@ intensities are exactly (dimensional analysis; linearity)
 
     k_p = F_pI(theta) K_I + F_pII(theta) K_II + G_p(theta) T sqrt(l),     p = I, II.
 
-pairs track reads a branch shorter than r_in (2 d) through the first-order kink functions
-of Cotterell and Rice, F only, with no T term: it grows such a branch straight. This
+tip_integral kinked reads a branch shorter than r_in (2 d) through the first-order kink
+functions of Cotterell and Rice, F only, with no T term: it grows such a branch straight;
+kinked/t (the default) through these F and G (src/BRITTLE-DEM/brittle_kink_functions.cpp). This
 script measures F and G (three load cases per angle: K_I = 1, K_II = 1, T = 1) and prints
 the first-order F beside them, and what the T term does where it matters: the biaxial
 plate of MODEL.md 5.3, whose non-singular stress makes a straight branch at the MTS angle
@@ -45,7 +46,7 @@ fe = G.fe
 ROOT = G.ROOT
 OUT = os.path.join(ROOT, "benchmarks", "results", "kink_functions")
 LEVEL = (0.04, math.pi / 12, 2.5e-4)
-ANGLES = (0, 10, 20, 30, 40, 50, 60, 70.5288, 80)
+ANGLES = (0, 10, 20, 30, 40, 50, 60, 70.5288, 80, 90)
 LENGTHS = (0.0125, 0.025, 0.05)    # in the square's half-width: extrapolated to l -> 0
 
 
@@ -156,17 +157,18 @@ def section(res):
          "`/usr/bin/python3 benchmarks/kink_functions.py`: a straight branch of length l at theta from a crack tip "
          "in the exact K-T field of that tip (plane-stress finite elements, fe_growth.py's crack mesh; the square "
          "[-1, 1]^2 held at that field, l = 0.0125 and 0.025 extrapolated to l -> 0, checked by 0.025 and 0.05). "
-         "The branch tip's intensities are then exactly k_p = F_pI K_I + F_pII K_II + G_p T sqrt(l). pairs track's young branch (shorter than r_in) uses Cotterell and Rice's "
-         "first-order F (in brackets) and no G: it grows straight at its MTS angle. Where T sqrt(l) is not small "
-         "against K, it should not: in the biaxial plate at L/d 88 a straight branch at the MTS angle reads "
+         "The branch tip's intensities are then exactly k_p = F_pI K_I + F_pII K_II + G_p T sqrt(l). Under `tip_integral kinked` pairs track's young branch (shorter than r_in) "
+         "uses Cotterell and Rice's first-order F (in brackets) and no G: it grows straight at its MTS angle. "
+         "Where T sqrt(l) is not small against K, it should not: in the biaxial plate at L/d 88 a straight branch at the MTS angle reads "
          f"K_II/K_I = {branch_reading()} (`fe_growth.py --branch`), and the tip integral that "
          "takes over at r_in reads that (-0.2 to -0.46, by a temporary print), so the lattice crack turns by "
          "20-47 deg at once instead of curving from the kink on. The first-order F are also off at large "
          "angles: at the MTS kink of pure mode II (70.5 deg) F_II,II is 0.119, not 0, so even without T the "
          "branch reads k_II/k_I = 0.097 and MTS turns it a further 11 deg at once (the principle of local "
-         "symmetry, k_II = 0, kinks by about 77.5 deg there); F_I,II is 6% above the first order. A young "
-         "branch read with these F and G (and the parent's T from the lattice) would follow the continuum's "
-         "curve from its first bond.", "",
+         "symmetry, k_II = 0, kinks by about 77.5 deg there); F_I,II is 6% above the first order. "
+         "`tip_integral kinked/t`, the default, reads a young branch through these F and G (the table of "
+         "src/BRITTLE-DEM/brittle_kink_functions.cpp, interpolated by cubics) with the parent's T, fitted to the "
+         "lattice's stresses about the kink (\"Kinked tips\").", "",
          "| theta (deg) | F_I,I | F_I,II | F_II,I | F_II,II | G_I | G_II |", "|" + "---|" * 7]
     for r in rows:
         F, F1 = r["F"], r["first_order_F"]

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""pairs track's two interaction integrals at a kinked tip (issue 14):
-fix brittle/break tip_integral kinked (the default: the tip's own frame
-with the kink's line terms; a branch shorter than r_in from its parent's K
-by the first-order kink functions) against straight (the frame of the
-crack's mean direction in the domain; doc/fix_brittle_break.rst).
+"""pairs track's interaction integrals at a kinked tip (issue 14):
+fix brittle/break tip_integral kinked (the tip's own frame with the kink's
+line terms; a branch shorter than r_in from its parent's K by the
+first-order kink functions), kinked/t (the same, a young branch by the
+finite-element kink functions with its parent's T stress,
+brittle_kink_functions.h) and straight (the frame of the crack's mean
+direction in the domain; doc/fix_brittle_break.rst).
 
 - kfield: tests/decks/in.kinked_tip, a crack in the boundary-layer disk (R
   30 d, the exact field of K_I = 1 on its ring) with a straight branch of b
@@ -37,7 +39,7 @@ import biaxial_lattice_path    # noqa: E402  (its biaxial deck runner)
 import orientation    # noqa: E402  (its beam deck runner, the orientation study's settings)
 OUT = os.path.join(ROOT, "benchmarks", "results", "kinked_tips")
 ANGLES = ["0", "PI/24", "PI/12", "PI/8", "PI/6"]
-INTEGRALS = ["straight", "kinked"]
+INTEGRALS = ["straight", "kinked", "kinked/t"]
 MTS_KINK = -70.53
 DOMAINS = [(1.5, 4.5), (2, 6), (3, 9)]
 
@@ -59,23 +61,41 @@ def beam(launcher, Ld, phi, integral):
     return {"Ld": Ld, "phi": phi, "integral": integral, "kink_deg": r["kink_deg"], "ratio_first": r["ratio_first"]}
 
 
+def exact_keq(theta):
+    """the MTS K_eq of the branch tip under K_I = 1 by the finite-element kink functions
+    (benchmarks/kink_functions.py, l -> 0; no T in the boundary-layer disk's field)"""
+    import math
+    rows = json.load(open(os.path.join(ROOT, "benchmarks", "results", "kink_functions", "results.json")))["extrapolated"]
+    r = next(e for e in rows if abs(e["theta_deg"] - theta) < 1e-9)
+    k1, k2 = r["F"][0][0], r["F"][1][0]
+    th = 2 * math.atan((k1 - math.sqrt(k1 * k1 + 8 * k2 * k2)) / (4 * k2))
+    return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
+
+
 def section(res):
     growth = orientation.lefm_growth()
     growth_bx = None if growth is None else 0.5 * (growth["biaxial"][0][0] + growth["biaxial"][1][0])
     out = ["", "## Kinked tips", "",
-           "pairs track's interaction integral at a kinked tip, `tip_integral kinked` (the default: the tip's own "
-           "frame with the kink's line terms, a branch shorter than r_in from its parent's K by the first-order kink "
-           "functions) against `straight` (the frame of the crack's mean direction in the domain; "
-           "`doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/kinked_tips.py`.", "",
+           "pairs track's interaction integral at a kinked tip: `tip_integral kinked/t` (the default: the tip's own "
+           "frame with the kink's line terms, a branch shorter than r_in from its parent's K and T by the "
+           "finite-element kink functions, \"Kink functions with the T term\"), `kinked` (the same, a young branch by "
+           "the first-order kink functions, no T) and `straight` (the frame of the crack's mean direction in the "
+           "domain; `doc/fix_brittle_break.rst`): `/usr/bin/python3 benchmarks/kinked_tips.py`.", "",
            "A branch of b d at theta from a crack in the boundary-layer disk (tests/decks/in.kinked_tip, R 30 d, "
            "the ring at the exact field of K_I = 1): the branch tip's K_eq over domains 1.5-4.5, 2-6 and 3-9 d, "
-           "against the first-order kink functions (Cotterell and Rice) times the K of a straight extension by b.", "",
-           "| theta | b (d) | first order | straight | kinked |", "|---|---|---|---|---|"]
+           "against the first-order kink functions (Cotterell and Rice) and the finite-element ones "
+           "(`benchmarks/kink_functions.py`; *exact*), each times the K of a straight extension by b.", "",
+           "| theta | b (d) | first order | exact | straight | kinked | kinked/t |", "|---|---|---|---|---|---|---|"]
     for k in res["kfield"]:
-        def cell(v):
-            return " / ".join(f"{x:.4f}" for x in v) + f" ({100 * (max(v, key=lambda x: abs(x / k['want'] - 1)) / k['want'] - 1):+.1f}%)"
-        out.append(f"| {k['theta']} | {k['branch']} | {k['want']:.4f} | {cell(k['straight'])} | {cell(k['kinked'])} |")
-    out += ["", "(the largest deviation from the first-order value in brackets)", "",
+        def cell(v, want):
+            if not v:
+                return "-"
+            return " / ".join(f"{x:.4f}" for x in v) + f" ({100 * (max(v, key=lambda x: abs(x / want - 1)) / want - 1):+.1f}%)"
+        exact = k.get("exact", k["want"])
+        out.append(f"| {k['theta']} | {k['branch']} | {k['want']:.4f} | {exact:.4f} | {cell(k['straight'], k['want'])} | "
+                   f"{cell(k['kinked'], k['want'])} | {cell(k.get('kinked/t'), exact)} |")
+    out += ["", "(the largest deviation in brackets: straight and kinked from the first-order value, kinked/t from "
+            "the exact one)", "",
             "The biaxial plate (examples/biaxial, brittle/quasistatic): the kinks over 0.05 L, right / left tip "
             "(MTS -70.5 deg, the initial kink; issue 14's bar +/-5 deg at L/d 88), and how many of the 10 tips lie "
             "within 5 deg of it" + ("" if growth is None else
@@ -131,7 +151,8 @@ def main():
         for branch in (1, 3):
             ext = kfield(args.launcher, 1e-4, branch, "kinked", (2, 6), tmp)
             for theta in (20, 40, 60):
-                row = {"theta": theta, "branch": branch, "extension": ext, "want": ext * t.first_order(theta)}
+                row = {"theta": theta, "branch": branch, "extension": ext, "want": ext * t.first_order(theta),
+                       "exact": ext * exact_keq(theta)}
                 for integral in INTEGRALS:
                     row[integral] = [kfield(args.launcher, theta, branch, integral, dom, tmp) for dom in DOMAINS]
                 print(f"kfield theta {theta} b {branch}: first order {row['want']:.4f}, straight "

@@ -187,7 +187,7 @@ bad_input(break_pairs "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs both"
 bad_input(break_tip_domain "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_domain 3 2"
   "ERROR: Fix brittle/break: tip_domain needs 0 < r_in < r_out \\(in disk diameters\\), got 3 2")
 bad_input(break_tip_integral "-var;fixbreak;fix b all brittle/break 1 kic 1 pairs track tip_integral bent"
-  "ERROR: Fix brittle/break: tip_integral must be straight or kinked, got bent")
+  "ERROR: Fix brittle/break: tip_integral must be straight, kinked or kinked/t, got bent")
 bad_input(break_keyword "-var;fixbreak;fix b all brittle/break 1 kic 1 speed 2" "ERROR: Fix brittle/break: unknown keyword speed")
 bad_input(break_timing "-var;fixbreak;fix b all brittle/break 1 kic 1 timing soon" "ERROR: Fix brittle/break: timing must be auto, crossing or check, got soon")
 bad_input(break_timing_worst "-var;fixbreak;fix b all brittle/break 1 kic 1 rule worst timing crossing"
@@ -452,6 +452,13 @@ if(python_found)
   endforeach()
 endif()
 
+# the young branch's kink functions (tip_integral kinked/t) are the finite-element ones
+if(python_found)
+  add_test(NAME kink_functions_table
+    COMMAND ${python_found} ${CMAKE_CURRENT_SOURCE_DIR}/test_kink_table.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(kink_functions_table PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+
 # the panel's hold protocol follows the exact quasi-static growth where the
 # standard run leaves it (issue 14's dynamics bar), on 1 and 2 ranks
 if(python_found)
@@ -561,6 +568,10 @@ add_executable(test_tip_rule test_tip_rule.cpp)
 target_link_libraries(test_tip_rule PRIVATE brittledem GTest::gtest GTest::gtest_main)
 target_compile_options(test_tip_rule PRIVATE -Wall -Wextra)
 add_test(NAME tip_rule COMMAND test_tip_rule)
+add_executable(test_young_branch test_young_branch.cpp)
+target_link_libraries(test_young_branch PRIVATE brittledem GTest::gtest GTest::gtest_main)
+target_compile_options(test_young_branch PRIVATE -Wall -Wextra)
+add_test(NAME young_branch COMMAND test_young_branch)
 
 # brittle/lattice (issue 19): the lattice it builds, rebuilt independently at
 # four angles, both units and placements, on 1 and 2 ranks ...

@@ -13,12 +13,14 @@ at the first rupture (brittle/quasistatic)
   terms): within 2% of the first-order value at theta 40 and 60 deg, and
   the same within 1.5% over the domains 1.5-4.5, 2-6 and 3-9 d;
 - b = 1 d (a young branch: the parent's K about the kink, turned by the kink
-  functions): within 2% of the first-order value.
+  functions): within 2% of the first-order value; under tip_integral
+  kinked/t (the finite-element kink functions and the parent's T, nil here)
+  within 2% of the finite-element value.
 tip_integral straight, for contrast, is printed, not checked (it drifts by
 6.5% over the domains at 60 deg, b = 3, and reads up to 17% high).
 With MPIEXEC: the beam deck (L/d 22, hold protocol) under tip_integral
-kinked breaks the same bonds (by midpoint) at the same steps with the same K
-on 1 and 2 ranks.
+kinked and kinked/t breaks the same bonds (by midpoint) at the same steps
+with the same K on 1 and 2 ranks.
 
     test_kinked_tip.py LAUNCHER SOURCE_DIR [MPIEXEC]
 """
@@ -88,15 +90,26 @@ def first_order(theta_deg):
     return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
 
 
-def beam_on_two_ranks(lmp, src, mpiexec):
-    """the beam under tip_integral kinked: the same ruptures on 1 and 2 ranks (atom IDs differ:
+def exact_keq(src, theta_deg):
+    """the MTS K_eq of a branch under K_I = 1 by the finite-element kink functions
+    (benchmarks/results/kink_functions/results.json, l -> 0)"""
+    import json
+    rows = json.load(open(os.path.join(src, "benchmarks", "results", "kink_functions", "results.json")))["extrapolated"]
+    r = next(e for e in rows if abs(e["theta_deg"] - theta_deg) < 1e-9)
+    k1, k2 = r["F"][0][0], r["F"][1][0]
+    th = 2 * math.atan((k1 - math.sqrt(k1 * k1 + 8 * k2 * k2)) / (4 * k2))
+    return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
+
+
+def beam_on_two_ranks(lmp, src, mpiexec, integral):
+    """the beam under tip_integral 'integral': the same ruptures on 1 and 2 ranks (atom IDs differ:
     create_atoms numbers them by rank), by step, midpoint and K"""
     records = {}
     with tempfile.TemporaryDirectory() as d:
         for np_ in (1, 2):
             rup = os.path.join(d, f"r{np_}.txt")
             cmd = [lmp, "-in", "in.beam", "-log", "none", "-screen", "none", "-var", "Ld", "22", "-var", "pairs", "track",
-                   "-var", "tip_integral", "kinked", "-var", "hold", "1", "-var", "rule", "worst", "-var", "every", "2000",
+                   "-var", "tip_integral", integral, "-var", "hold", "1", "-var", "rule", "worst", "-var", "every", "2000",
                    "-var", "ruptures", rup, "-var", "result", os.path.join(d, "r.json"), "-var", "dump", "no",
                    "-var", "kinktool", "no"]
             if np_ > 1:
@@ -108,7 +121,7 @@ def beam_on_two_ranks(lmp, src, mpiexec):
             with open(rup) as f:
                 records[np_] = [(w[0], w[3], w[4], w[5]) for w in (l.split() for l in f) if w and not w[0].startswith("#")]
     same = records[1] == records[2] and len(records[1]) > 5
-    check(same, f"beam L/d 22 under tip_integral kinked: {len(records[1])} ruptures on 1 rank, {len(records[2])} on 2, "
+    check(same, f"beam L/d 22 under tip_integral {integral}: {len(records[1])} ruptures on 1 rank, {len(records[2])} on 2, "
                 f"{'the same' if same else 'not the same'} steps, midpoints and K")
 
 
@@ -134,11 +147,20 @@ def main():
                 if len(got) > 1:
                     spread = max(got) / min(got) - 1
                     check(spread < 0.015, f"theta {theta} b {branch}: K_eq over the domains within {100 * spread:.2f}%")
+                if branch == 1:
+                    # tip_integral kinked/t: the young branch by the exact kink functions and its
+                    # parent's T (none in this field)
+                    exact = ext * exact_keq(src, theta)
+                    g = k_eq(lmp, deck, d, theta, branch, "kinked/t")
+                    if g is not None:
+                        check(abs(g / exact - 1) < 0.02, f"theta {theta} b 1 kinked/t: K_eq {g:.5f}, exact kink "
+                                                         f"functions {exact:.5f} ({100 * (g / exact - 1):+.2f}%)")
                 if None not in straight:
                     print(f"      (tip_integral straight: {', '.join(f'{s:.5f}' for s in straight)}; "
                           f"{100 * (max(straight) / want - 1):+.1f}% at most)")
     if len(sys.argv) > 3:
-        beam_on_two_ranks(lmp, src, sys.argv[3])
+        for integral in ("kinked", "kinked/t"):
+            beam_on_two_ranks(lmp, src, sys.argv[3], integral)
     if failures:
         print(f"{len(failures)} check(s) failed")
         sys.exit(1)

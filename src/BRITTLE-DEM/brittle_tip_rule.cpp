@@ -4,7 +4,9 @@
 
 #include "brittle_tip_rule.h"
 
+#include "brittle_kink_functions.h"
 #include "brittle_tip_integral.h"
+#include "brittle_tip_tstress.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +31,9 @@ constexpr double LINE_STEP = 0.25;    // the line terms' sample spacing, in d
 // smooth path turns less per advance (d / sqrt 3 long) unless its radius
 // is below 3.3 d. Smaller turns are left to the frame.
 constexpr double KINK = 10.0 * 3.14159265358979323846 / 180.0;
+// a young branch's chord that turns more than this from the tip's line is
+// not its direction (tip_integral kinked/t)
+constexpr double CHORD_TURN = 20.0 * 3.14159265358979323846 / 180.0;
 
 // the intact triangle whose strain stands for the material's at (x, y): the
 // nearest by centroid, on the side 'side' of the normal (nx, ny) unless 0
@@ -139,6 +144,51 @@ void integral_weights(const CrackTracker &tracker, const CrackTracker::Line &cen
   }
 }
 
+// tip_integral kinked/t: the young branch from the kink at path[turn] (the
+// newest turn, within r_in of the tip l): its start is the oldest turn
+// within r_in, so that a branch that turned again while young (its own K_II
+// is not 0: the kink functions) is still read from its parent. Its angle
+// and frame are the chord's from there to the tip, unless the chord is
+// shorter than half a disk or turns more than 20 deg from the tip's own
+// line (a start that wraps round a disk): then the tip's line's. T of the
+// parent about the start, in the parent's frame, over the same annulus.
+size_t young_branch(const CrackTracker &tracker, const std::vector<CrackTracker::Line> &path, size_t turn,
+                    const CrackTracker::Line &l, double r_in, double r_out, TipGeometry &g)
+{
+  const TipMaterial &m = g.material;
+  size_t start = turn;
+  for (size_t j = first_turn(path, turn, KINK); j && std::hypot(path[j].px - l.px, path[j].py - l.py) < r_in;
+       j = first_turn(path, j, KINK))
+    start = j;
+  const CrackTracker::Line &v = path[start];
+  const double cx = l.px - v.px, cy = l.py - v.py, len = std::hypot(cx, cy);
+  const double line = std::atan2(v.tx * l.ty - v.ty * l.tx, v.tx * l.tx + v.ty * l.ty);
+  const double chord = std::atan2(v.tx * cy - v.ty * cx, v.tx * cx + v.ty * cy);
+  const bool by_chord = len > 0.5 * m.d && std::fabs(chord - line) < CHORD_TURN;
+  g.kink = by_chord ? chord : line;
+  if (g.kink == 0.0) g.kink = 1e-300;    // still a young branch
+  if (by_chord) g.fx = cx / len, g.fy = cy / len;
+  g.branch_length = len;
+  // the parent's T: the intact triangles about the start
+  const auto &tri = tracker.triangles();
+  const std::vector<double> &xy = tracker.positions();
+  std::vector<int> near;
+  tracker.triangles_near(v.px, v.py, r_out, near);
+  std::vector<TStressTriangle> field;
+  for (int o : near) {
+    if (tracker.broken_edges(o) != 0) continue;
+    TStressTriangle f{};
+    for (int a = 0; a < 3; a++) {
+      f.disk[a] = tri[o].v[a];
+      f.x[a] = xy[2 * tri[o].v[a]];
+      f.y[a] = xy[2 * tri[o].v[a] + 1];
+    }
+    field.push_back(f);
+  }
+  tstress_weights(v.px, v.py, v.tx, v.ty, r_in, r_out, m.E, m.nu, field, g.tdisk, g.tw);
+  return start;
+}
+
 TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize &size, const TipMaterial &m)
 {
   const CrackTracker::Line l = tracker.line_at(t);
@@ -147,7 +197,7 @@ TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize
   const double shrink = std::max(std::min(1.0, behind / (size.r_out * m.d)), 1.5 / size.r_out);
   const double r_in = shrink * size.r_in * m.d, r_out = shrink * size.r_out * m.d;
   const int walk = (int) std::ceil(r_out / (m.d / std::sqrt(3.0))) + 1;
-  TipGeometry g{l, l.tx, l.ty, m, {}, {}, 0.0};
+  TipGeometry g{l, l.tx, l.ty, m, {}, {}, 0.0, {}, {}, 0.0};
   const std::vector<CrackTracker::Line> path =
       size.kinked ? tracker.ideal_path(t, 4 * walk) : std::vector<CrackTracker::Line>();
   if (path.empty()) {
@@ -174,6 +224,11 @@ TipGeometry tip_geometry(const CrackTracker &tracker, int t, const TipDomainSize
   // parent's frame, and the branch tip's K follows by the first-order kink
   // functions (evaluate_tips). After an MTS kink its K_II is then 0: a
   // young branch grows straight, at the parent's K_eq.
+  if (size.t_term) {
+    const size_t start = young_branch(tracker, path, turn, l, r_in, r_out, g);
+    integral_weights(tracker, path[start], path, start, r_in, r_out, g);
+    return g;
+  }
   const CrackTracker::Line &v = path[turn];
   g.kink = std::atan2(v.tx * l.ty - v.ty * l.tx, v.tx * l.tx + v.ty * l.ty);
   integral_weights(tracker, v, path, turn, r_in, r_out, g);
@@ -205,7 +260,15 @@ std::vector<TipAdvance> BrittleDEM::evaluate_tips(const CrackTracker &tracker, c
         for (int c = 0; c < 2; c++) M[m] += g->w[4 * q + 2 * m + c] * u[3 * g->disk[q] + c];
     const double E = g->material.E;
     TipIntensity K{0.5 * E * M[0], 0.5 * E * M[1]};
-    if (g->kink != 0.0) {
+    if (g->kink != 0.0 && !g->tw.empty()) {
+      // the branch tip's K from the parent's K and T (brittle_kink_functions.h)
+      double T = 0.0;
+      for (size_t q = 0; q < g->tdisk.size(); q++)
+        for (int c = 0; c < 2; c++) T += g->tw[2 * q + c] * u[3 * g->tdisk[q] + c];
+      const KinkFunctions f = kink_functions(g->kink);
+      const double tl = T * std::sqrt(g->branch_length);
+      K = {f.F[0][0] * K.K_I + f.F[0][1] * K.K_II + f.G[0] * tl, f.F[1][0] * K.K_I + f.F[1][1] * K.K_II + f.G[1] * tl};
+    } else if (g->kink != 0.0) {
       // the branch tip's K from the parent's (Cotterell and Rice's first order)
       const double th = g->kink, c = 0.5 * std::cos(0.5 * th);
       K = {c * (K.K_I * (1.0 + std::cos(th)) - 3.0 * K.K_II * std::sin(th)),

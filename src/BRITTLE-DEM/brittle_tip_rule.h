@@ -30,7 +30,8 @@ namespace BrittleDEM {
 
 struct TipDomainSize {
   double r_in = 2.0, r_out = 6.0;    // in disk diameters
-  bool kinked = true;                // tip_integral kinked, the default (brittle_tip_rule.cpp)
+  bool kinked = true;                // tip_integral kinked or kinked/t (brittle_tip_rule.cpp)
+  bool t_term = true;                // tip_integral kinked/t, the default: a young branch with the T term (brittle_kink_functions.h)
 };
 
 struct TipMaterial {
@@ -56,6 +57,11 @@ struct TipGeometry {
   std::vector<int> disk;       // M_m = sum_q w[4 q + 2 m + c] u[3 disk[q] + c]
   std::vector<double> w;
   double kink;                 // != 0: M reads the parent's K, the branch turned by this from it
+  // tip_integral kinked/t, a young branch: the parent's T (T = sum tw[2 q + c] u_c(tdisk[q]))
+  // and the branch's length; the branch tip's K by the kink functions with the T term
+  std::vector<int> tdisk;
+  std::vector<double> tw;
+  double branch_length = 0.0;
 };
 using TipCache = std::map<int, TipGeometry>;    // by tip triangle
 

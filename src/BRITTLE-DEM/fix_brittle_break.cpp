@@ -85,7 +85,7 @@ const BondBrittle::DiskBond *intact_sample(const BondBrittle *bond, const tagint
 
 /* ----------------------------------------------------------------------
    fix ID group brittle/break N kic K [kic/type T K] [lattice_factor none|auto|A] [rule all|worst]
-       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [tip_integral straight|kinked]
+       [contact yes|no] [pairs intact|any|tip|track] [tip_domain R_IN R_OUT] [tip_integral straight|kinked|kinked/t]
        [timing auto|crossing|check]
        [skip auto|no|yes] [file FILE] [file/mode auto|new|continue]
 ------------------------------------------------------------------------- */
@@ -178,9 +178,11 @@ FixBrittleBreak::FixBrittleBreak(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
     } else if (key == "tip_integral") {
       need(1);
-      if (strcmp(arg[iarg + 1], "straight") == 0) tip_size.kinked = false;
-      else if (strcmp(arg[iarg + 1], "kinked") == 0) tip_size.kinked = true;
-      else BrittleHost::all(error, FLERR, "Fix brittle/break: tip_integral must be straight or kinked, got {}", arg[iarg + 1]);
+      const std::string v = arg[iarg + 1];
+      if (v != "straight" && v != "kinked" && v != "kinked/t")
+        BrittleHost::all(error, FLERR, "Fix brittle/break: tip_integral must be straight, kinked or kinked/t, got {}", v);
+      tip_size.kinked = v != "straight";
+      tip_size.t_term = v == "kinked/t";
       iarg += 2;
     } else if (key == "timing") {
       need(1);
