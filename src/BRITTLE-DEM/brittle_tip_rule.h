@@ -61,7 +61,7 @@ struct TipGeometry {
   // and the branch's length; the branch tip's K by the kink functions with the T term
   std::vector<int> tdisk;
   std::vector<double> tw;
-  double branch_length = 0.0;
+  double branch_length;
 };
 using TipCache = std::map<int, TipGeometry>;    // by tip triangle
 
