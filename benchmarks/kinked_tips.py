@@ -33,7 +33,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests"))
-import test_kinked_tip    # noqa: E402  (its branch pieces, deck runner and first-order kink functions)
+import test_kinked_tip    # noqa: E402  (its branch pieces, deck runner, first-order and exact kink functions)
 sys.path.insert(0, HERE)
 import biaxial_lattice_path    # noqa: E402  (its biaxial deck runner)
 import orientation    # noqa: E402  (its beam deck runner, the orientation study's settings)
@@ -59,17 +59,6 @@ def beam(launcher, Ld, phi, integral):
     with tempfile.TemporaryDirectory() as tmp:
         r = orientation.run_one(launcher, "beam", Ld, phi, "track", tmp, {"tip_integral": integral})
     return {"Ld": Ld, "phi": phi, "integral": integral, "kink_deg": r["kink_deg"], "ratio_first": r["ratio_first"]}
-
-
-def exact_keq(theta):
-    """the MTS K_eq of the branch tip under K_I = 1 by the finite-element kink functions
-    (benchmarks/kink_functions.py, l -> 0; no T in the boundary-layer disk's field)"""
-    import math
-    rows = json.load(open(os.path.join(ROOT, "benchmarks", "results", "kink_functions", "results.json")))["extrapolated"]
-    r = next(e for e in rows if abs(e["theta_deg"] - theta) < 1e-9)
-    k1, k2 = r["F"][0][0], r["F"][1][0]
-    th = 2 * math.atan((k1 - math.sqrt(k1 * k1 + 8 * k2 * k2)) / (4 * k2))
-    return math.cos(th / 2) * (k1 * math.cos(th / 2) ** 2 - 1.5 * k2 * math.sin(th))
 
 
 def section(res):
@@ -152,7 +141,7 @@ def main():
             ext = kfield(args.launcher, 1e-4, branch, "kinked", (2, 6), tmp)
             for theta in (20, 40, 60):
                 row = {"theta": theta, "branch": branch, "extension": ext, "want": ext * t.first_order(theta),
-                       "exact": ext * exact_keq(theta)}
+                       "exact": ext * t.exact_keq(ROOT, theta)}
                 for integral in INTEGRALS:
                     row[integral] = [kfield(args.launcher, theta, branch, integral, dom, tmp) for dom in DOMAINS]
                 print(f"kfield theta {theta} b {branch}: first order {row['want']:.4f}, straight "
