@@ -103,7 +103,7 @@ def common_prefix(exact, run, recs_run):
 PANEL_HOLD_VISC = 1
 
 
-def hold_every(Ld, scene="beam"):
+def hold_every(Ld, scene):
     return int(round((4000 if scene == "beam" else 3000) * Ld / 44.0))
 
 
@@ -125,11 +125,11 @@ def run_deck(launcher, scene, Ld, phi, solver, tmp, mpi=(), name=None, protocol=
                  kinkfile=os.path.join(tmp, f"{name}.kink.inc"), pathfile=os.path.join(tmp, f"{name}.path.json"),
                  lattice=os.path.join(tmp, f"{name}.lattice.dump"))
         if protocol == "hold" and solver == "dynamic":
-            v.update(hold=1, rule="worst", every=every or hold_every(Ld))
+            v.update(hold=1, rule="worst", every=every or hold_every(Ld, scene))
     cmd = list(mpi) + [launcher, "-in", os.path.join(ROOT, DECKS[scene]), "-log", os.path.join(tmp, f"{name}.log"),
                        "-screen", "none"]
-    for name, value in v.items():
-        cmd += ["-var", name, str(value)]
+    for var, value in v.items():
+        cmd += ["-var", var, str(value)]
     t0 = time.time()
     p = subprocess.run(cmd, cwd=os.path.join(ROOT, os.path.dirname(DECKS[scene])), capture_output=True, text=True)
     if p.returncode != 0:

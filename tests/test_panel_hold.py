@@ -10,38 +10,28 @@ IDs follow the decomposition), and find the first rupture's load within 0.3%.
 
     python3 tests/test_panel_hold.py LAUNCHER MPIEXEC SOURCE_DIR
 """
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
 lmp, mpiexec, root = os.path.abspath(sys.argv[1]), sys.argv[2], os.path.abspath(sys.argv[3])
 sys.path.insert(0, os.path.join(root, "benchmarks"))
-import track_dynamics as td    # noqa: E402  (its rupture-file reader and sequence comparison)
-
-deck = os.path.join(root, "examples", "tension-panel", "in.panel")
-case = dict(scene="mt", aL="4/22", Ld=22, phi="PI/12", pairs="track", drop=0.3)
+import track_dynamics as td    # noqa: E402  (its deck runner, rupture-file reader and sequence comparison)
 
 
-def run(tmp, name, ranks=1, **extra):
-    rup, result = os.path.join(tmp, name + ".rup"), os.path.join(tmp, name + ".json")
-    cmd = ([mpiexec, "-np", str(ranks), "--allow-run-as-root", "--oversubscribe"] if ranks > 1 else [])
-    cmd += [lmp, "-in", deck, "-log", os.path.join(tmp, name + ".log"), "-screen", "none"]
-    for k, v in {**case, **extra, "ruptures": rup, "result": result}.items():
-        cmd += ["-var", k, str(v)]
-    subprocess.run(cmd, cwd=os.path.dirname(deck), check=True)
-    return td.ruptures(rup), json.loads(open(result).read().splitlines()[-1])
+def run(tmp, name, ranks, solver, protocol="standard"):
+    mpi = [mpiexec, "-np", str(ranks), "--allow-run-as-root", "--oversubscribe"] if ranks > 1 else []
+    line, recs, _ = td.run_deck(lmp, "mt", 22, "PI/12", solver, tmp, mpi=mpi, name=name, protocol=protocol)
+    return recs, line
 
 
 failed = 0
 with tempfile.TemporaryDirectory() as tmp:
     for ranks in (1, 2):
         # (atom IDs follow the ranks' decomposition: the exact solver on as many)
-        exact, qs = run(tmp, f"exact{ranks}", ranks, solver="quasistatic")
+        exact, qs = run(tmp, f"exact{ranks}", ranks, "quasistatic")
         fronts = td.fronts(exact, "mt", 22)
-        recs, line = run(tmp, f"hold{ranks}", ranks, hold=1, rule="worst", every=td.hold_every(22, "mt"),
-                         visc=td.PANEL_HOLD_VISC)
+        recs, line = run(tmp, f"hold{ranks}", ranks, "dynamic", protocol="hold")
         held = td.fronts(recs, "mt", 22)
         for side, seq in fronts.items():
             n, want, got = td.common_prefix([r[:2] for r in seq], [r[:2] for r in held.get(side, [])], recs)

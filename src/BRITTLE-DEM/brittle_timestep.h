@@ -37,6 +37,14 @@ namespace BrittleDEM {
 
 inline double disc_inertia(double m, double r) { return 0.5 * m * r * r; }
 
+// a disc's |f|^2/m + tau_z^2/I (tau null: no torque): its part of the
+// modified energy velocity Verlet conserves, -dt^2/8 times this summed
+// (compute brittle/energy's 7th term; fix brittle/break's rebooking)
+inline double force_square(const double *f, const double *tau, double m, double r)
+{
+  return (f[0] * f[0] + f[1] * f[1]) / m + (tau ? tau[2] * tau[2] / disc_inertia(m, r) : 0.0);
+}
+
 // velocity Verlet is stable for dt < 2 / w; infinity without stiffness;
 // with the damping rate c (zeta = c / 2w), for dt < 2 (sqrt(1 + zeta^2) - zeta) / w
 inline double critical_step(double w2, double c = 0.0)

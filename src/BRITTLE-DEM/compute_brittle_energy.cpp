@@ -61,8 +61,7 @@ void ComputeBrittleEnergy::compute_vector()
     const double inertia = BrittleDEM::disc_inertia(rmass[i], radius[i]);
     mine[1] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
     mine[2] += 0.5 * inertia * omega[i][2] * omega[i][2];
-    mine[3] += (f[i][0] * f[i][0] + f[i][1] * f[i][1]) / rmass[i] +
-        (torque ? torque[i][2] * torque[i][2] / inertia : 0.0);
+    mine[3] += BrittleDEM::force_square(f[i], torque ? torque[i] : nullptr, rmass[i], radius[i]);
   }
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
 

@@ -1062,9 +1062,7 @@ double FixBrittleBreak::force_sq_of(const std::vector<tagint> &disks) const
     const int k = atom->map(id);
     if (k < 0 || k >= atom->nlocal || std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
     seen.push_back(k);
-    const double m = atom->rmass[k];
-    mine += (f[k][0] * f[k][0] + f[k][1] * f[k][1]) / m +
-        (torque ? torque[k][2] * torque[k][2] / disc_inertia(m, atom->radius[k]) : 0.0);
+    mine += force_square(f[k], torque ? torque[k] : nullptr, atom->rmass[k], atom->radius[k]);
   }
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
